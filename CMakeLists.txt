@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.25)
+project(scorpion VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(SCORPION_WERROR "Treat warnings in our code as errors" ON)
+option(SCORPION_BUILD_TESTS "Build unit tests and benchmarks" ON)
+option(SCORPION_BROWSER_TESTS "Register the browser (Chromium) tests" ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+# Boost 1.81 (Debian's libboost1.81-dev) for the newer Beast; header-only use.
+find_package(Boost 1.81.0 EXACT REQUIRED CONFIG)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
+
+# Warnings for our own targets only; third-party headers come in as SYSTEM.
+add_library(scorpion_warnings INTERFACE)
+target_compile_options(scorpion_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+                       -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Wunused -Woverloaded-virtual
+                       -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough)
+if(SCORPION_WERROR)
+  target_compile_options(scorpion_warnings INTERFACE -Werror)
+endif()
+
+add_subdirectory(proto)
+add_subdirectory(vehicle)
+add_subdirectory(server)
+
+if(SCORPION_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

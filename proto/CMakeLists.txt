@@ -1,0 +1,4 @@
+add_library(scorpion_proto STATIC)
+target_include_directories(scorpion_proto PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(scorpion_proto PUBLIC nlohmann_json::nlohmann_json scorpion_vehicle PRIVATE scorpion_warnings)
+target_sources(scorpion_proto PRIVATE FieldReader.cpp)

@@ -1,0 +1,1 @@
+# unit tests of safety: scorpion_add_unit_test(safety <files>)

@@ -1,0 +1,13 @@
+# scorpion_vehicle: everything about the vehicle, no networking. Each area adds its
+# sources in its own CMakeLists.txt so that areas can grow independently.
+add_library(scorpion_vehicle STATIC)
+target_include_directories(scorpion_vehicle PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(scorpion_vehicle PUBLIC Eigen3::Eigen Threads::Threads
+                      PRIVATE scorpion_warnings)
+
+add_subdirectory(core)
+add_subdirectory(allocation)
+add_subdirectory(sim)
+add_subdirectory(control)
+add_subdirectory(safety)
+add_subdirectory(backend)
