@@ -1,6 +1,22 @@
-add_library(scorpion_server STATIC BeastCompilation.cpp)
+add_library(scorpion_server STATIC
+  BeastCompilation.cpp
+  App.cpp
+  CommandLine.cpp
+  HttpSession.cpp
+  PilotLease.cpp
+  RestApi.cpp
+  Server.cpp
+  ServerConfig.cpp
+  StaticFiles.cpp
+  VehicleGateway.cpp
+  WsHub.cpp
+  WsSession.cpp)
 target_include_directories(scorpion_server PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(scorpion_server PUBLIC BOOST_ASIO_SEPARATE_COMPILATION
-                           BOOST_BEAST_SEPARATE_COMPILATION BOOST_ASIO_NO_DEPRECATED)
+                           BOOST_BEAST_SEPARATE_COMPILATION BOOST_ASIO_NO_DEPRECATED
+                           PRIVATE SCORPION_WEB_ROOT="${PROJECT_SOURCE_DIR}/web")
 target_link_libraries(scorpion_server PUBLIC scorpion_proto scorpion_vehicle Boost::headers
                       PRIVATE scorpion_warnings)
+
+add_executable(scorpiond main.cpp)
+target_link_libraries(scorpiond PRIVATE scorpion_server scorpion_warnings)

@@ -38,6 +38,12 @@ class T200Table {
  private:
   double voltage_ = 0;
   std::vector<Row> rows_;
+  // rows_ with the thrust replaced by a monotone fit (the strongest thrust reached at or
+  // nearer neutral), built once so that pwm_for_thrust is a binary search.
+  std::vector<Row> fit_;
+
+  // Validates the rows (naming source in the message) and builds fit_.
+  static T200Table from_rows(double volts, std::vector<Row> rows, const std::string& source);
 };
 
 }  // namespace scorpion::vehicle::allocation

@@ -1,1 +1,1 @@
-# sources of vehicle/backend
+target_sources(scorpion_vehicle PRIVATE SimBackend.cpp)

@@ -1,1 +1,1 @@
-# sources of vehicle/control
+target_sources(scorpion_vehicle PRIVATE StickShaper.cpp InputMapping.cpp Pid.cpp ControlMode.cpp ModeController.cpp ControlLoop.cpp AllocationStage.cpp)

@@ -57,7 +57,7 @@ class LatestValue {
   void copy_out(T& out) const {
     std::array<std::uint64_t, kWords> tmp{};
     for (std::size_t i = 0; i < kWords; ++i) tmp[i] = words_[i].load(std::memory_order_relaxed);
-    std::memcpy(&out, tmp.data(), sizeof(T));
+    std::memcpy(static_cast<void*>(&out), tmp.data(), sizeof(T));
   }
 
   std::atomic<std::uint64_t> seq_{0};

@@ -1,1 +1,2 @@
-# sources of vehicle/sim
+target_sources(scorpion_vehicle PRIVATE HydroParams.cpp RigidBodySim.cpp ThrusterModel.cpp
+                                        SensorModel.cpp SimConfig.cpp)

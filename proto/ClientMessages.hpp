@@ -1,0 +1,52 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <variant>
+
+#include "proto/FieldReader.hpp"
+#include "vehicle/control/ControlMode.hpp"
+#include "vehicle/control/PilotInput.hpp"
+
+namespace scorpion::proto {
+
+enum class Role { kPilot, kObserver };
+
+struct HelloMsg {
+  std::string protocol;
+  Role role = Role::kObserver;
+  std::string name;
+};
+struct InputMsg {
+  vehicle::control::PilotInput input;
+};
+struct ArmMsg {
+  std::int64_t id = 0;
+};
+struct DisarmMsg {
+  std::int64_t id = 0;
+};
+struct SetModeMsg {
+  std::int64_t id = 0;
+  vehicle::control::ControlMode mode = vehicle::control::ControlMode::kManual;
+};
+struct ReleasePilotMsg {
+  std::int64_t id = 0;
+};
+
+using ClientMessage =
+    std::variant<FieldError, HelloMsg, InputMsg, ArmMsg, DisarmMsg, SetModeMsg, ReleasePilotMsg>;
+
+// Parses one WebSocket text frame; a FieldError says which field was wrong and why.
+// `id` (when present and an integer) is returned in error_id so the error can echo it.
+ClientMessage parse_client_message(std::string_view text, std::int64_t* error_id = nullptr);
+
+// The fields of an input snapshot (WebSocket `input` and REST POST /input share them).
+bool read_input_fields(FieldReader& r, vehicle::control::PilotInput& out);
+// The `mode` field of set_mode and PUT /mode.
+bool read_mode_field(FieldReader& r, vehicle::control::ControlMode& out);
+// The protocol version a client sent is compatible when its major part matches ours.
+bool protocol_compatible(std::string_view version);
+
+}  // namespace scorpion::proto

@@ -1,0 +1,80 @@
+#include "server/App.hpp"
+
+#include <boost/asio/signal_set.hpp>
+#include <iostream>
+
+#include "server/Server.hpp"
+#include "vehicle/allocation/ThrusterLayout.hpp"
+#include "vehicle/backend/SimBackend.hpp"
+#include "vehicle/control/AllocationStage.hpp"
+#include "vehicle/control/ControlLoop.hpp"
+#include "vehicle/core/SteadyClock.hpp"
+
+namespace scorpion::server {
+
+namespace {
+
+vehicle::sim::SimConfig sim_config(const ServerConfig& cfg) {
+  vehicle::sim::SimConfig s;
+  s.seed = cfg.sim_seed;
+  s.initial_depth_m = cfg.sim_initial_depth_m;
+  s.current_ned = cfg.sim_current_ned;
+  return s;
+}
+
+}  // namespace
+
+struct App::Parts {
+  explicit Parts(const ServerConfig& cfg)
+      : layout(vehicle::allocation::vectored_6dof_layout()),
+        backend(sim_config(cfg), clock, layout),
+        allocation(layout, sim_config(cfg).bus_voltage_v),
+        loop(cfg.control, clock, backend, allocation),
+        server(ioc, cfg, loop, clock) {}
+
+  vehicle::core::SteadyClock clock;
+  vehicle::allocation::ThrusterLayout layout;
+  vehicle::backend::SimBackend backend;
+  vehicle::control::AllocationStage allocation;
+  vehicle::control::ControlLoop loop;
+  net::io_context ioc{1};
+  Server server;
+};
+
+App::App(const ServerConfig& cfg) : cfg_(cfg) {
+  parts_ = std::make_unique<Parts>(cfg_);
+}
+
+App::~App() = default;
+
+int App::run() {
+  auto& p = *parts_;
+  if (const auto ec = p.backend.configure()) {
+    throw std::runtime_error("backend '" + p.backend.name() + "' failed to configure: " + ec.message());
+  }
+  p.server.start();
+  p.loop.start();
+
+  net::signal_set signals(p.ioc, SIGINT, SIGTERM);
+  signals.async_wait([&](const error_code& ec, int sig) {
+    if (ec) return;
+    // Thrusters first: the loop stops and its last write is neutral, whatever the sticks say.
+    p.loop.stop();
+    p.backend.deactivate();
+    std::cout << "scorpiond: signal " << sig << ": thrusters neutral, backend deactivated; exiting"
+              << std::endl;
+    p.server.stop();
+    p.ioc.stop();
+  });
+
+  const std::string host = cfg_.listen == "0.0.0.0" ? "127.0.0.1" : cfg_.listen;
+  std::cout << "scorpiond: " << p.backend.name() << " backend, control loop at "
+            << cfg_.control.rate_hz << " Hz\n"
+            << "scorpiond: console at http://" << host << ":" << p.server.port() << "/" << std::endl;
+  p.ioc.run();
+  p.loop.stop();
+  p.backend.shutdown();
+  return 0;
+}
+
+}  // namespace scorpion::server

@@ -1,0 +1,228 @@
+#include "server/RestApi.hpp"
+
+#include "proto/ClientMessages.hpp"
+#include "proto/EmbeddedDocuments.hpp"
+#include "proto/ServerMessages.hpp"
+#include "server/VehicleGateway.hpp"
+#include "server/WsHub.hpp"
+
+namespace scorpion::server {
+
+using nlohmann::json;
+using vehicle::control::ControlCommand;
+using vehicle::control::ControlEvent;
+
+Response json_response(const Request& req, http::status status, const std::string& body) {
+  Response res{status, req.version()};
+  res.set(http::field::server, "scorpiond");
+  res.set(http::field::content_type, "application/json");
+  res.set(http::field::cache_control, "no-store");
+  res.keep_alive(req.keep_alive());
+  res.body() = body;
+  res.prepare_payload();
+  return res;
+}
+
+namespace {
+
+constexpr std::string_view kPrefix = "/api/v1";
+
+Response error_response(const Request& req, http::status status, const proto::FieldError& e) {
+  return json_response(req, status, proto::rest_error(e).dump());
+}
+
+std::string bearer_token(const Request& req) {
+  const auto it = req.find(http::field::authorization);
+  if (it == req.end()) return {};
+  const std::string_view v(it->value().data(), it->value().size());
+  constexpr std::string_view kBearer = "Bearer ";
+  if (v.substr(0, kBearer.size()) != kBearer) return {};
+  return std::string(v.substr(kBearer.size()));
+}
+
+// Parses the body as a JSON object (an empty body counts as {}).
+bool parse_body(const Request& req, json& out, proto::FieldError& err) {
+  if (req.body().empty()) {
+    out = json::object();
+    return true;
+  }
+  out = json::parse(req.body(), nullptr, false);
+  if (out.is_discarded()) {
+    err = {"bad_json", "the request body is not valid JSON", ""};
+    return false;
+  }
+  if (!out.is_object()) {
+    err = {"bad_type", "the request body must be a JSON object, got " + proto::json_type_name(out), ""};
+    return false;
+  }
+  return true;
+}
+
+http::status status_for(std::string_view code) {
+  if (code == "busy" || code == "timeout") return http::status::service_unavailable;
+  return http::status::conflict;  // arm_refused, mode_refused: the request clashes with the state
+}
+
+}  // namespace
+
+RestApi::RestApi(VehicleGateway& gateway, WsHub& hub, const ServerConfig& cfg)
+    : gateway_(gateway), hub_(hub), cfg_(cfg) {}
+
+const std::vector<RestApi::Route>& RestApi::routes() {
+  static const std::vector<Route> r = {
+      {"GET", "/api/v1/state"},      {"GET", "/api/v1/telemetry"},   {"GET", "/api/v1/alerts"},
+      {"GET", "/api/v1/config"},     {"GET", "/api/v1/openapi.json"}, {"POST", "/api/v1/pilot"},
+      {"DELETE", "/api/v1/pilot"},   {"POST", "/api/v1/arm"},        {"POST", "/api/v1/disarm"},
+      {"PUT", "/api/v1/mode"},       {"POST", "/api/v1/input"},
+  };
+  return r;
+}
+
+void RestApi::handle(const Request& req, Respond respond) {
+  std::string path(req.target());
+  if (const auto q = path.find('?'); q != std::string::npos) path.resize(q);
+  const std::string method(req.method_string());
+
+  bool path_known = false;
+  bool method_known = false;
+  std::string allow;
+  for (const auto& r : routes()) {
+    if (r.path == path) {
+      path_known = true;
+      method_known = method_known || r.method == method;
+      allow += (allow.empty() ? "" : ", ") + r.method;
+    }
+  }
+  if (!path_known) {
+    respond(error_response(req, http::status::not_found,
+                           {"not_found", "no such API path: " + path + " (see /api/v1/openapi.json)", ""}));
+    return;
+  }
+  if (!method_known) {
+    auto res = error_response(req, http::status::method_not_allowed,
+                              {"method_not_allowed", method + " is not allowed on " + path + "; allowed: " + allow, ""});
+    res.set(http::field::allow, allow);
+    respond(std::move(res));
+    return;
+  }
+  const std::string route = method + " " + path.substr(kPrefix.size());
+
+  vehicle::control::ControlSnapshot snap;
+  const bool have_snap = gateway_.snapshot(snap);
+  auto& lease = gateway_.lease();
+
+  if (route == "GET /state" || route == "GET /telemetry") {
+    if (!have_snap) {
+      respond(error_response(req, http::status::service_unavailable,
+                             {"not_ready", "no vehicle state yet; the control loop is starting", ""}));
+      return;
+    }
+    const json body = route == "GET /state" ? proto::state_json(snap, lease.info())
+                                            : proto::telemetry_json(snap, snap.cycle, lease.info());
+    respond(json_response(req, http::status::ok, body.dump()));
+    return;
+  }
+  if (route == "GET /alerts") {
+    json a = json::array();
+    for (const auto& x : gateway_.recent_alerts()) a.push_back(x);
+    respond(json_response(req, http::status::ok, json{{"alerts", a}}.dump()));
+    return;
+  }
+  if (route == "GET /config") {
+    respond(json_response(req, http::status::ok, config_json(cfg_).dump()));
+    return;
+  }
+  if (route == "GET /openapi.json") {
+    respond(json_response(req, http::status::ok, std::string(proto::openapi_document())));
+    return;
+  }
+
+  json body;
+  proto::FieldError err;
+  if (method == "POST" || method == "PUT") {
+    if (!parse_body(req, body, err)) {
+      respond(error_response(req, http::status::bad_request, err));
+      return;
+    }
+  }
+  const auto& clock = gateway_.clock();
+
+  if (route == "POST /pilot") {
+    proto::FieldReader r(body);
+    std::string name;
+    r.string("name", name, false, 64);
+    if (!r.ok()) {
+      respond(error_response(req, http::status::bad_request, *r.error()));
+      return;
+    }
+    if (name.empty()) name = "rest-client";
+    std::string token;
+    if (auto e = lease.acquire_rest(name, clock.now_mono_ns(), clock.now_utc_us(), token)) {
+      respond(error_response(req, http::status::conflict, *e));
+      return;
+    }
+    gateway_.pilot_changed();
+    const json out = {{"token", token},
+                      {"pilot", proto::pilot_json(lease.info())},
+                      {"input_timeout_s", gateway_.control_config().input_timeout_s}};
+    respond(json_response(req, http::status::ok, out.dump()));
+    return;
+  }
+
+  // Everything below commands the vehicle: the lease is needed.
+  const std::string token = bearer_token(req);
+  if (auto e = lease.check_token(token)) {
+    const auto status = e->code == "pilot_taken" ? http::status::conflict : http::status::unauthorized;
+    respond(error_response(req, status, *e));
+    return;
+  }
+
+  if (route == "DELETE /pilot") {
+    lease.release_rest(token);
+    gateway_.pilot_lost();
+    respond(json_response(req, http::status::ok, json{{"released", true}}.dump()));
+    return;
+  }
+  if (route == "POST /input") {
+    vehicle::control::PilotInput in;
+    proto::FieldReader r(body);
+    if (!proto::read_input_fields(r, in)) {
+      respond(error_response(req, http::status::bad_request, *r.error()));
+      return;
+    }
+    gateway_.input(in);
+    respond(json_response(req, http::status::ok, json{{"accepted", true}, {"seq", in.seq}}.dump()));
+    return;
+  }
+
+  ControlCommand cmd;
+  if (route == "POST /arm") {
+    cmd.kind = ControlCommand::Kind::kArm;
+  } else if (route == "POST /disarm") {
+    cmd.kind = ControlCommand::Kind::kDisarm;
+  } else {  // PUT /mode: the only route left
+    proto::FieldReader r(body);
+    cmd.kind = ControlCommand::Kind::kSetMode;
+    if (!proto::read_mode_field(r, cmd.mode)) {
+      respond(error_response(req, http::status::bad_request, *r.error()));
+      return;
+    }
+  }
+  // The answer comes from the control loop once the command is applied.
+  lease.input_received(clock.now_mono_ns());
+  gateway_.command(cmd, [this, req, respond = std::move(respond)](const ControlEvent& e) {
+    if (!e.ok) {
+      respond(error_response(req, status_for(e.code_str()),
+                             {std::string(e.code_str()), std::string(e.message_str()), ""}));
+      return;
+    }
+    vehicle::control::ControlSnapshot s;
+    gateway_.snapshot(s);
+    json out = proto::state_json(s, gateway_.lease().info());
+    out["armed"] = e.armed;  // the snapshot may be one cycle older than the answer
+    out["mode"] = std::string(to_string(e.mode));
+    respond(json_response(req, http::status::ok, out.dump()));
+  });
+}
+
+}  // namespace scorpion::server

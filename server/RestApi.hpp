@@ -1,0 +1,40 @@
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "server/Net.hpp"
+#include "server/ServerConfig.hpp"
+
+namespace scorpion::server {
+
+class VehicleGateway;
+class WsHub;
+
+// The REST API under /api/v1. Reads answer at once from the newest snapshot; commands go to
+// the control loop and are answered when it has applied them.
+class RestApi {
+ public:
+  using Respond = std::function<void(Response)>;
+  struct Route {
+    std::string method;  // upper case, as in OpenAPI (lower-cased there)
+    std::string path;    // full path, e.g. /api/v1/state
+  };
+
+  RestApi(VehicleGateway& gateway, WsHub& hub, const ServerConfig& cfg);
+
+  // The routes this server really serves (tested against proto/openapi.json).
+  static const std::vector<Route>& routes();
+  void handle(const Request& req, Respond respond);
+
+ private:
+  VehicleGateway& gateway_;
+  WsHub& hub_;
+  const ServerConfig& cfg_;
+};
+
+// A JSON response with the request's HTTP version and keep-alive.
+Response json_response(const Request& req, http::status status, const std::string& body);
+
+}  // namespace scorpion::server

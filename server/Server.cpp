@@ -1,0 +1,85 @@
+#include "server/Server.hpp"
+
+#include <iostream>
+
+#include "server/HttpSession.hpp"
+#include "server/WsSession.hpp"
+
+#ifndef SCORPION_WEB_ROOT
+#define SCORPION_WEB_ROOT "web"
+#endif
+
+namespace scorpion::server {
+
+Server::Server(net::io_context& ioc, const ServerConfig& cfg, vehicle::control::ControlLoop& loop,
+               const vehicle::core::Clock& clock)
+    : ioc_(ioc),
+      cfg_(cfg),
+      acceptor_(net::make_strand(ioc)),
+      gateway_(ioc, loop, clock),
+      hub_(ioc, gateway_, cfg.telemetry_hz),
+      rest_(gateway_, hub_, cfg),
+      files_(cfg.web_root.empty() ? std::string(SCORPION_WEB_ROOT) : cfg.web_root) {}
+
+void Server::start() {
+  error_code ec;
+  const auto addr = net::ip::make_address(cfg_.listen, ec);
+  if (ec) {
+    throw std::runtime_error("server.listen: '" + cfg_.listen +
+                             "' is not an IP address; use e.g. 127.0.0.1 or 0.0.0.0");
+  }
+  const tcp::endpoint ep(addr, static_cast<unsigned short>(cfg_.port));
+  auto fail = [&](const char* what) {
+    throw std::runtime_error(std::string("cannot ") + what + " " + cfg_.listen + ":" +
+                             std::to_string(cfg_.port) + ": " + ec.message() +
+                             " (is another scorpiond running? try --port 0)");
+  };
+  acceptor_.open(ep.protocol(), ec);
+  if (ec) fail("open a socket for");
+  acceptor_.set_option(net::socket_base::reuse_address(true), ec);
+  acceptor_.bind(ep, ec);
+  if (ec) fail("listen on");
+  acceptor_.listen(net::socket_base::max_listen_connections, ec);
+  if (ec) fail("listen on");
+  port_ = acceptor_.local_endpoint().port();
+  gateway_.start();
+  hub_.start();
+  do_accept();
+}
+
+void Server::stop() {
+  error_code ec;
+  acceptor_.close(ec);
+  hub_.stop();
+  gateway_.stop();
+}
+
+void Server::do_accept() {
+  acceptor_.async_accept(net::make_strand(ioc_), [this](error_code ec, tcp::socket socket) {
+    if (ec == net::error::operation_aborted) return;
+    if (!ec) {
+      socket.set_option(tcp::no_delay(true), ec);
+      std::make_shared<HttpSession>(std::move(socket), *this)->run();
+    }
+    do_accept();
+  });
+}
+
+void Server::handle_http(const Request& req, RestApi::Respond respond) {
+  const std::string_view target(req.target().data(), req.target().size());
+  if (target.substr(0, 8) == "/api/v1/" || target == "/api/v1") {
+    rest_.handle(req, std::move(respond));
+    return;
+  }
+  respond(files_.serve(req));
+}
+
+void Server::start_websocket(tcp::socket socket, Request req) {
+  error_code ec;
+  const auto remote = socket.remote_endpoint(ec);
+  const std::string peer = ec ? "unknown" : remote.address().to_string() + ":" + std::to_string(remote.port());
+  std::make_shared<WsSession>(std::move(socket), hub_, gateway_, cfg_, next_session_++, peer)
+      ->run(std::move(req));
+}
+
+}  // namespace scorpion::server

@@ -1,0 +1,188 @@
+#include "server/ServerConfig.hpp"
+
+#include <fstream>
+#include <functional>
+#include <sstream>
+#include <stdexcept>
+
+namespace scorpion::server {
+
+namespace {
+
+using nlohmann::json;
+
+struct Key {
+  const char* section;
+  const char* name;
+  const char* type;  // number, integer, string, enum, vec3
+  double min;
+  double max;
+  const char* description;
+  // Applies a value that has passed the type/range check; returns an error text or "".
+  std::function<std::string(const json&, ServerConfig&)> set;
+  std::function<json(const ServerConfig&)> get;
+};
+
+template <typename T>
+std::function<std::string(const json&, ServerConfig&)> assign(T ServerConfig::*member) {
+  return [member](const json& v, ServerConfig& c) {
+    c.*member = v.get<T>();
+    return std::string();
+  };
+}
+
+const std::vector<Key>& keys() {
+  using vehicle::control::control_mode_from_string;
+  static const std::vector<Key> k = {
+      {"server", "listen", "string", 0, 0, "address to listen on (127.0.0.1 local only; 0.0.0.0 all interfaces)",
+       assign(&ServerConfig::listen), [](const ServerConfig& c) { return json(c.listen); }},
+      {"server", "port", "integer", 0, 65535, "HTTP port; 0 picks a free port and prints it",
+       assign(&ServerConfig::port), [](const ServerConfig& c) { return json(c.port); }},
+      {"server", "web_root", "string", 0, 0, "folder of the browser console; empty = the built-in one",
+       assign(&ServerConfig::web_root), [](const ServerConfig& c) { return json(c.web_root); }},
+      {"server", "ws_idle_timeout_s", "number", 0.5, 60,
+       "a WebSocket client that answers no ping for this long is disconnected",
+       assign(&ServerConfig::ws_idle_timeout_s),
+       [](const ServerConfig& c) { return json(c.ws_idle_timeout_s); }},
+      {"server", "backend", "enum:sim", 0, 0, "vehicle backend: sim (the built-in simulator)",
+       assign(&ServerConfig::backend), [](const ServerConfig& c) { return json(c.backend); }},
+      {"telemetry", "rate_hz", "number", 1, 50, "telemetry pushed to each WebSocket client, per second",
+       assign(&ServerConfig::telemetry_hz), [](const ServerConfig& c) { return json(c.telemetry_hz); }},
+      {"control", "rate_hz", "number", 50, 400, "control loop rate",
+       [](const json& v, ServerConfig& c) { c.control.rate_hz = v.get<double>(); return std::string(); },
+       [](const ServerConfig& c) { return json(c.control.rate_hz); }},
+      {"control", "input_timeout_s", "number", 0.1, 3.0,
+       "pilot input older than this makes the vehicle neutral and raises an alert",
+       [](const json& v, ServerConfig& c) { c.control.input_timeout_s = v.get<double>(); return std::string(); },
+       [](const ServerConfig& c) { return json(c.control.input_timeout_s); }},
+      {"control", "failsafe_disarm_s", "number", 0, 60,
+       "further stale-input time after which the vehicle disarms (0 = never)",
+       [](const json& v, ServerConfig& c) { c.control.failsafe_disarm_s = v.get<double>(); return std::string(); },
+       [](const ServerConfig& c) { return json(c.control.failsafe_disarm_s); }},
+      {"control", "initial_mode", "enum:manual,stabilize,depth_hold", 0, 0, "mode at start-up",
+       [](const json& v, ServerConfig& c) {
+         const auto m = control_mode_from_string(v.get<std::string>());
+         if (!m) return std::string("allowed: manual, stabilize, depth_hold");
+         c.control.initial_mode = *m;
+         return std::string();
+       },
+       [](const ServerConfig& c) { return json(std::string(to_string(c.control.initial_mode))); }},
+      {"control", "initial_gain", "number", 0.25, 1.0, "stick gain at start-up (steps of 0.25 with the D-pad)",
+       [](const json& v, ServerConfig& c) { c.control.initial_gain = v.get<double>(); return std::string(); },
+       [](const ServerConfig& c) { return json(c.control.initial_gain); }},
+      {"control", "dead_zone", "number", 0, 0.5, "stick dead zone (fraction of full deflection)",
+       [](const json& v, ServerConfig& c) { c.control.mapping.dead_zone = v.get<double>(); return std::string(); },
+       [](const ServerConfig& c) { return json(c.control.mapping.dead_zone); }},
+      {"control", "expo", "number", 0, 1, "stick expo: 0 linear, 1 cubic",
+       [](const json& v, ServerConfig& c) { c.control.mapping.expo = v.get<double>(); return std::string(); },
+       [](const ServerConfig& c) { return json(c.control.mapping.expo); }},
+      {"sim", "seed", "integer", 0, 9.007199254740991e15, "simulator random seed (sensor noise)",
+       assign(&ServerConfig::sim_seed), [](const ServerConfig& c) { return json(c.sim_seed); }},
+      {"sim", "initial_depth_m", "number", 0, 10, "depth at which the simulated vehicle starts",
+       assign(&ServerConfig::sim_initial_depth_m),
+       [](const ServerConfig& c) { return json(c.sim_initial_depth_m); }},
+      {"sim", "current_ned", "vec3", -2, 2, "steady water current, m/s north, east, down",
+       [](const json& v, ServerConfig& c) {
+         for (std::size_t i = 0; i < 3; ++i) c.sim_current_ned[i] = v[i].get<double>();
+         return std::string();
+       },
+       [](const ServerConfig& c) { return json(c.sim_current_ned); }},
+  };
+  return k;
+}
+
+std::string check(const Key& k, const json& v) {
+  const std::string type = k.type;
+  if (type == "number") {
+    if (!v.is_number()) return "must be a number";
+    const double d = v.get<double>();
+    if (!(d >= k.min && d <= k.max)) {
+      std::ostringstream o;
+      o << "allowed " << k.min << " to " << k.max;
+      return o.str();
+    }
+  } else if (type == "integer") {
+    if (!v.is_number_integer()) return "must be an integer";
+    const double d = v.get<double>();
+    if (!(d >= k.min && d <= k.max)) {
+      std::ostringstream o;
+      o << "allowed " << static_cast<long long>(k.min) << " to " << static_cast<long long>(k.max);
+      return o.str();
+    }
+  } else if (type == "string") {
+    if (!v.is_string()) return "must be a string";
+  } else if (type.rfind("enum:", 0) == 0) {
+    if (!v.is_string()) return "must be a string, one of " + type.substr(5);
+    const std::string s = v.get<std::string>();
+    std::stringstream opts(type.substr(5));
+    std::string o;
+    bool found = false;
+    while (std::getline(opts, o, ',')) found = found || o == s;
+    if (!found) return "allowed: " + type.substr(5);
+  } else if (type == "vec3") {
+    if (!v.is_array() || v.size() != 3) return "must be an array of 3 numbers";
+    for (const auto& e : v) {
+      if (!e.is_number() || e.get<double>() < k.min || e.get<double>() > k.max) {
+        std::ostringstream o;
+        o << "each entry must be a number from " << k.min << " to " << k.max;
+        return o.str();
+      }
+    }
+  }
+  return {};
+}
+
+}  // namespace
+
+void apply_config_json(const json& j, ServerConfig& cfg, const std::string& origin) {
+  auto fail = [&](const std::string& key, const json& v, const std::string& why) {
+    throw std::runtime_error(origin + ": key '" + key + "' has value " + v.dump() + ": " + why);
+  };
+  if (!j.is_object()) {
+    throw std::runtime_error(origin + ": the configuration must be a JSON object of sections");
+  }
+  for (const auto& [section, body] : j.items()) {
+    if (!body.is_object()) fail(section, body, "a section must be an object of keys");
+    for (const auto& [name, value] : body.items()) {
+      const Key* key = nullptr;
+      for (const auto& k : keys()) {
+        if (section == k.section && name == k.name) key = &k;
+      }
+      const std::string dotted = section + "." + name;
+      if (key == nullptr) fail(dotted, value, "unknown key (see scorpiond --help-config)");
+      if (auto why = check(*key, value); !why.empty()) fail(dotted, value, why);
+      if (auto why = key->set(value, cfg); !why.empty()) fail(dotted, value, why);
+    }
+  }
+}
+
+void load_config_file(const std::string& path, ServerConfig& cfg) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("config file '" + path + "' cannot be read: check the path");
+  json j = json::parse(in, nullptr, false, true);
+  if (j.is_discarded()) {
+    throw std::runtime_error("config file '" + path + "' is not valid JSON (comments are allowed)");
+  }
+  apply_config_json(j, cfg, "config file '" + path + "'");
+}
+
+std::string config_reference() {
+  std::ostringstream o;
+  const ServerConfig defaults;
+  o << "Configuration keys (JSON file: {\"section\": {\"key\": value}}):\n";
+  for (const auto& k : keys()) {
+    o << "  " << k.section << "." << k.name << " (" << k.type;
+    const std::string type = k.type;
+    if (type == "number" || type == "integer" || type == "vec3") o << ", " << k.min << " to " << k.max;
+    o << ", default " << k.get(defaults).dump() << ")\n      " << k.description << "\n";
+  }
+  return o.str();
+}
+
+json config_json(const ServerConfig& cfg) {
+  json j = json::object();
+  for (const auto& k : keys()) j[k.section][k.name] = k.get(cfg);
+  return j;
+}
+
+}  // namespace scorpion::server

@@ -1,0 +1,40 @@
+#pragma once
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "vehicle/control/ControlLoopConfig.hpp"
+
+namespace scorpion::server {
+
+// Everything scorpiond can be told, from the config file and the command line. Every key is
+// declared once in ServerConfig.cpp with its type, range, default and description; the same
+// table validates the file and prints `scorpiond --help-config`.
+struct ServerConfig {
+  std::string listen = "127.0.0.1";
+  int port = 8080;  // 0 = any free port (printed at start)
+  std::string web_root;  // empty = the console built into this checkout / package
+  std::string backend = "sim";
+  double telemetry_hz = 20;  // 1-50
+  double ws_idle_timeout_s = 1.5;  // a WebSocket silent this long (pings unanswered) is closed
+  std::size_t ws_backlog_messages = 256;  // reliable messages queued for one client before it is cut
+  std::size_t ws_backlog_bytes = 1 << 20;
+  // Simulator
+  std::uint64_t sim_seed = 1;
+  double sim_initial_depth_m = 2.0;
+  std::array<double, 3> sim_current_ned{0, 0, 0};
+  vehicle::control::ControlLoopConfig control{};
+};
+
+// Loads a JSON config file over the defaults. Throws std::runtime_error naming the file,
+// the key, the value and what is allowed; an unknown key is an error too.
+void load_config_file(const std::string& path, ServerConfig& cfg);
+void apply_config_json(const nlohmann::json& j, ServerConfig& cfg, const std::string& origin);
+// The documented table of keys (for --help-config and docs).
+std::string config_reference();
+// The effective configuration as JSON (GET /api/v1/config).
+nlohmann::json config_json(const ServerConfig& cfg);
+
+}  // namespace scorpion::server

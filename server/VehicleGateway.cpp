@@ -1,0 +1,134 @@
+#include "server/VehicleGateway.hpp"
+
+#include "proto/ServerMessages.hpp"
+
+namespace scorpion::server {
+
+using vehicle::control::ControlCommand;
+using vehicle::control::ControlEvent;
+
+namespace {
+constexpr std::size_t kAlertHistory = 200;
+constexpr std::int64_t kCommandTimeoutNs = 2'000'000'000;
+}  // namespace
+
+VehicleGateway::VehicleGateway(net::io_context& ioc, vehicle::control::ControlLoop& loop,
+                               const vehicle::core::Clock& clock)
+    : loop_(loop),
+      clock_(clock),
+      timer_(ioc),
+      lease_(static_cast<std::int64_t>(loop.config().input_timeout_s * 1e9)) {}
+
+void VehicleGateway::start() {
+  cursor_ = loop_.events().head();
+  poll();
+}
+
+void VehicleGateway::stop() {
+  stopped_ = true;
+  timer_.cancel();
+}
+
+void VehicleGateway::command(ControlCommand cmd, Done done) {
+  cmd.id = next_id_++;
+  if (!loop_.submit(cmd)) {
+    ControlEvent e;
+    e.kind = ControlEvent::Kind::kCommandResult;
+    e.ok = false;
+    e.set_code("busy");
+    e.set_message("the control loop's command queue is full; try again");
+    done(e);
+    return;
+  }
+  pending_.emplace(cmd.id, Pending{std::move(done), clock_.now_mono_ns() + kCommandTimeoutNs});
+}
+
+void VehicleGateway::input(vehicle::control::PilotInput in) {
+  in.t_rx_mono_ns = clock_.now_mono_ns();
+  lease_.input_received(in.t_rx_mono_ns);
+  ControlCommand c;
+  c.kind = ControlCommand::Kind::kInput;
+  c.input = in;
+  loop_.submit(c);  // a full queue drops this snapshot; the next one (<= 50 ms) carries the same
+}
+
+void VehicleGateway::pilot_changed() {
+  ControlCommand c;
+  c.kind = ControlCommand::Kind::kPilotChanged;
+  loop_.submit(c);
+  if (pilot_listener_) pilot_listener_();
+}
+
+void VehicleGateway::pilot_lost() {
+  ControlCommand c;
+  c.kind = ControlCommand::Kind::kPilotLost;
+  loop_.submit(c);
+  if (pilot_listener_) pilot_listener_();
+}
+
+void VehicleGateway::raise_alert(vehicle::safety::AlertSeverity sev, std::string_view code,
+                                 std::string_view message) {
+  ControlEvent e;
+  e.kind = ControlEvent::Kind::kAlert;
+  e.t_mono_ns = clock_.now_mono_ns();
+  e.t_utc_us = clock_.now_utc_us();
+  e.severity = sev;
+  e.set_code(code);
+  e.set_message(message);
+  dispatch(e, 0);
+}
+
+void VehicleGateway::dispatch(const ControlEvent& e, std::uint64_t seq) {
+  if (e.kind == ControlEvent::Kind::kCommandResult) {
+    const auto it = pending_.find(e.command_id);
+    if (it != pending_.end()) {
+      auto done = std::move(it->second.done);
+      pending_.erase(it);
+      done(e);
+    }
+    return;
+  }
+  if (e.kind == ControlEvent::Kind::kAlert) {
+    alerts_.push_back(proto::alert_json(++alert_ids_, e));
+    if (alerts_.size() > kAlertHistory) alerts_.pop_front();
+  }
+  if (listener_) listener_(e, e.kind == ControlEvent::Kind::kAlert ? alert_ids_ : seq);
+}
+
+void VehicleGateway::poll() {
+  const std::uint64_t head = loop_.events().head();
+  if (head > cursor_ + loop_.events().capacity()) {
+    // Never expected at 200 Hz polling; said loudly if the network thread was starved.
+    cursor_ = head - loop_.events().capacity();
+    raise_alert(vehicle::safety::AlertSeverity::kWarning, "events_lost",
+                "the network thread fell behind the control loop and lost events");
+  }
+  while (cursor_ < head) {
+    ControlEvent e;
+    if (loop_.events().read(cursor_ + 1, e)) dispatch(e, cursor_ + 1);
+    ++cursor_;
+  }
+  const std::int64_t now = clock_.now_mono_ns();
+  for (auto it = pending_.begin(); it != pending_.end();) {
+    if (now > it->second.deadline_ns) {
+      ControlEvent e;
+      e.kind = ControlEvent::Kind::kCommandResult;
+      e.ok = false;
+      e.set_code("timeout");
+      e.set_message("the control loop did not answer within 2 s; check that it is running");
+      auto done = std::move(it->second.done);
+      it = pending_.erase(it);
+      done(e);
+    } else {
+      ++it;
+    }
+  }
+  if (lease_.expire_rest(now)) pilot_lost();
+  if (stopped_) return;
+  timer_.expires_after(std::chrono::milliseconds(5));
+  timer_.async_wait([this](error_code ec) {
+    if (!ec) poll();
+  });
+}
+
+}  // namespace scorpion::server

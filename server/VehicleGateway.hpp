@@ -1,0 +1,77 @@
+#pragma once
+
+#include <deque>
+#include <functional>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "server/Net.hpp"
+#include "server/PilotLease.hpp"
+#include "vehicle/control/ControlLoop.hpp"
+
+namespace scorpion::server {
+
+// The network side's one door to the control loop. Runs on the network thread: it queues
+// commands, polls the loop's event ring (200 Hz) to complete them, and hands alerts and state
+// changes to whoever listens. It also owns the pilot lease, so that every change of pilot
+// reaches the control loop.
+class VehicleGateway {
+ public:
+  using Done = std::function<void(const vehicle::control::ControlEvent&)>;
+  using Listener = std::function<void(const vehicle::control::ControlEvent&, std::uint64_t seq)>;
+  using PilotListener = std::function<void()>;
+
+  VehicleGateway(net::io_context& ioc, vehicle::control::ControlLoop& loop,
+                 const vehicle::core::Clock& clock);
+
+  void start();
+  void stop();
+
+  // Sends a command; done runs on the network thread with the loop's answer (or a timeout).
+  void command(vehicle::control::ControlCommand cmd, Done done);
+  // A pilot snapshot: stamped with the receive time here, then queued.
+  void input(vehicle::control::PilotInput in);
+
+  PilotLease& lease() { return lease_; }
+  // Tell the loop (and the listeners) that the pilot changed or was lost.
+  void pilot_changed();
+  void pilot_lost();
+
+  bool snapshot(vehicle::control::ControlSnapshot& out) const {
+    return loop_.snapshots().read(out);
+  }
+  [[nodiscard]] const std::deque<nlohmann::json>& recent_alerts() const { return alerts_; }
+  // Raise an alert from the network side (same ids and history as the loop's alerts).
+  void raise_alert(vehicle::safety::AlertSeverity sev, std::string_view code,
+                   std::string_view message);
+
+  void on_event(Listener l) { listener_ = std::move(l); }
+  void on_pilot(PilotListener l) { pilot_listener_ = std::move(l); }
+  [[nodiscard]] const vehicle::core::Clock& clock() const { return clock_; }
+  [[nodiscard]] const vehicle::control::ControlLoopConfig& control_config() const {
+    return loop_.config();
+  }
+
+ private:
+  void poll();
+  void dispatch(const vehicle::control::ControlEvent& e, std::uint64_t seq);
+
+  vehicle::control::ControlLoop& loop_;
+  const vehicle::core::Clock& clock_;
+  net::steady_timer timer_;
+  PilotLease lease_;
+  std::uint64_t next_id_ = 1;
+  std::uint64_t cursor_ = 0;
+  std::uint64_t alert_ids_ = 0;
+  struct Pending {
+    Done done;
+    std::int64_t deadline_ns;
+  };
+  std::map<std::uint64_t, Pending> pending_;
+  std::deque<nlohmann::json> alerts_;
+  Listener listener_;
+  PilotListener pilot_listener_;
+  bool stopped_ = false;
+};
+
+}  // namespace scorpion::server

@@ -1,0 +1,77 @@
+#include "server/WsHub.hpp"
+
+#include "proto/ServerMessages.hpp"
+#include "server/WsSession.hpp"
+
+namespace scorpion::server {
+
+using vehicle::control::ControlEvent;
+
+WsHub::WsHub(net::io_context& ioc, VehicleGateway& gateway, double telemetry_hz)
+    : gateway_(gateway), timer_(ioc), hz_(telemetry_hz) {
+  gateway_.on_event([this](const ControlEvent& e, std::uint64_t seq) {
+    if (e.kind == ControlEvent::Kind::kAlert) {
+      broadcast(proto::alert_json(seq, e));
+    } else {
+      broadcast(proto::state_message(e.armed, e.mode, e.input_stale, gateway_.lease().info(),
+                                     e.t_mono_ns, e.t_utc_us));
+    }
+  });
+  gateway_.on_pilot([this] { broadcast_state(); });
+}
+
+void WsHub::start() {
+  next_ = std::chrono::steady_clock::now();
+  tick();
+}
+
+void WsHub::stop() {
+  stopped_ = true;
+  timer_.cancel();
+}
+
+void WsHub::join(const std::shared_ptr<WsSession>& s) { sessions_[s->id()] = s; }
+
+void WsHub::leave(std::uint64_t id) { sessions_.erase(id); }
+
+void WsHub::broadcast(const nlohmann::json& msg) {
+  // Serialised once, shared by every session.
+  const auto text = std::make_shared<const std::string>(msg.dump());
+  for (auto& [id, weak] : sessions_) {
+    if (auto s = weak.lock(); s && s->greeted()) s->send_reliable(text);
+  }
+}
+
+nlohmann::json WsHub::state_message() const {
+  vehicle::control::ControlSnapshot snap;
+  gateway_.snapshot(snap);
+  const auto& clock = gateway_.clock();
+  return proto::state_message(snap.armed, snap.mode, snap.input_stale, gateway_.lease().info(),
+                              clock.now_mono_ns(), clock.now_utc_us());
+}
+
+void WsHub::broadcast_state() { broadcast(state_message()); }
+
+void WsHub::tick() {
+  if (stopped_) return;
+  vehicle::control::ControlSnapshot snap;
+  if (!sessions_.empty() && gateway_.snapshot(snap) && snap.cycle != last_cycle_) {
+    last_cycle_ = snap.cycle;
+    nlohmann::json j = proto::telemetry_json(snap, ++telemetry_seq_, gateway_.lease().info());
+    j["type"] = "telemetry";
+    const auto text = std::make_shared<const std::string>(j.dump());
+    for (auto& [id, weak] : sessions_) {
+      if (auto s = weak.lock()) s->send_telemetry(text);
+    }
+  }
+  // Fixed-rate schedule: the next tick is due one period after the last one was due.
+  next_ += std::chrono::nanoseconds(static_cast<long long>(1e9 / hz_));
+  const auto now = std::chrono::steady_clock::now();
+  if (next_ < now) next_ = now;
+  timer_.expires_at(next_);
+  timer_.async_wait([this](error_code ec) {
+    if (!ec) tick();
+  });
+}
+
+}  // namespace scorpion::server

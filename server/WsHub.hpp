@@ -1,0 +1,44 @@
+#pragma once
+
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "server/Net.hpp"
+#include "server/VehicleGateway.hpp"
+
+namespace scorpion::server {
+
+class WsSession;
+
+// Every WebSocket client: telemetry pushed at a fixed rate (serialised once for all, newest
+// wins per client), state changes and alerts broadcast at once and never dropped.
+class WsHub {
+ public:
+  WsHub(net::io_context& ioc, VehicleGateway& gateway, double telemetry_hz);
+
+  void start();
+  void stop();
+  void join(const std::shared_ptr<WsSession>& s);
+  void leave(std::uint64_t id);
+  void broadcast(const nlohmann::json& msg);
+  // The current state message (armed, mode, pilot, link), sent to all or to one.
+  [[nodiscard]] nlohmann::json state_message() const;
+  void broadcast_state();
+  [[nodiscard]] std::size_t size() const { return sessions_.size(); }
+  [[nodiscard]] double telemetry_hz() const { return hz_; }
+
+ private:
+  void tick();
+
+  VehicleGateway& gateway_;
+  net::steady_timer timer_;
+  double hz_;
+  std::chrono::steady_clock::time_point next_{};
+  std::uint64_t telemetry_seq_ = 0;
+  std::uint64_t last_cycle_ = 0;
+  std::map<std::uint64_t, std::weak_ptr<WsSession>> sessions_;
+  bool stopped_ = false;
+};
+
+}  // namespace scorpion::server

@@ -1,0 +1,237 @@
+#include "server/WsSession.hpp"
+
+#include <iostream>
+
+#include "proto/ProtocolVersion.hpp"
+#include "proto/ServerMessages.hpp"
+#include "server/VehicleGateway.hpp"
+#include "server/WsHub.hpp"
+
+namespace scorpion::server {
+
+using nlohmann::json;
+using vehicle::control::ControlCommand;
+using vehicle::control::ControlEvent;
+
+WsSession::WsSession(tcp::socket&& socket, WsHub& hub, VehicleGateway& gateway,
+                     const ServerConfig& cfg, std::uint64_t id, std::string peer)
+    : ws_(std::move(socket)),
+      hub_(hub),
+      gateway_(gateway),
+      cfg_(cfg),
+      id_(id),
+      peer_(std::move(peer)) {}
+
+void WsSession::run(Request req) {
+  beast::get_lowest_layer(ws_).expires_never();
+  // Beast pings at half the idle timeout and drops a peer that stays silent for all of it, so a
+  // closed tab, a pulled cable or a frozen browser frees its session within the timeout.
+  websocket::stream_base::timeout t{};
+  t.handshake_timeout = std::chrono::seconds(5);
+  t.idle_timeout = std::chrono::milliseconds(static_cast<long>(cfg_.ws_idle_timeout_s * 1000));
+  t.keep_alive_pings = true;
+  ws_.set_option(t);
+  ws_.read_message_max(64 * 1024);
+  ws_.set_option(websocket::stream_base::decorator([](websocket::response_type& res) {
+    res.set(http::field::server, "scorpiond");
+  }));
+  ws_.async_accept(req, beast::bind_front_handler(&WsSession::on_accept, shared_from_this()));
+}
+
+void WsSession::on_accept(error_code ec) {
+  if (ec) return;
+  hub_.join(shared_from_this());
+  do_read();
+}
+
+void WsSession::do_read() {
+  ws_.async_read(buffer_, beast::bind_front_handler(&WsSession::on_read, shared_from_this()));
+}
+
+void WsSession::on_read(error_code ec, std::size_t) {
+  if (ec) {
+    finish();
+    return;
+  }
+  if (!ws_.got_text()) {
+    reply_error({"bad_type", "binary frames are not accepted; send JSON text frames", ""});
+  } else {
+    const auto data = buffer_.cdata();
+    handle_text(std::string_view(static_cast<const char*>(data.data()), data.size()));
+  }
+  buffer_.consume(buffer_.size());
+  if (!closing_) do_read();
+}
+
+bool WsSession::is_pilot() const { return gateway_.lease().held_by_session(id_); }
+
+void WsSession::reply(const json& j) { queue_reliable(std::make_shared<const std::string>(j.dump())); }
+
+void WsSession::reply_error(const proto::FieldError& e, std::int64_t id) {
+  reply(proto::ws_error(e, id));
+}
+
+void WsSession::handle_hello(const proto::HelloMsg& m) {
+  const bool first = !greeted_;
+  greeted_ = true;
+  name_ = m.name.empty() ? "anonymous@" + peer_ : m.name;
+  std::optional<proto::FieldError> refused;
+  if (m.role == proto::Role::kPilot) {
+    const bool had = is_pilot();
+    refused = gateway_.lease().acquire_ws(id_, name_, gateway_.clock().now_mono_ns(),
+                                          gateway_.clock().now_utc_us());
+    role_ = refused ? proto::Role::kObserver : proto::Role::kPilot;
+    if (!refused && !had) gateway_.pilot_changed();
+  } else {
+    if (gateway_.lease().release_ws(id_)) gateway_.pilot_lost();
+    role_ = proto::Role::kObserver;
+  }
+  json w = {{"type", "welcome"},
+            {"protocol", proto::kProtocolVersion},
+            {"session", "s" + std::to_string(id_)},
+            {"role", role_ == proto::Role::kPilot ? "pilot" : "observer"},
+            {"name", name_},
+            {"pilot", proto::pilot_json(gateway_.lease().info())},
+            {"telemetry_hz", hub_.telemetry_hz()},
+            {"input_timeout_s", gateway_.control_config().input_timeout_s}};
+  reply(w);
+  if (refused) reply_error(*refused);
+  if (first) reply(hub_.state_message());
+}
+
+template <typename Cmd>
+void WsSession::run_command(Cmd cmd, std::int64_t id, const char* name) {
+  gateway_.command(cmd, [self = shared_from_this(), id, name](const ControlEvent& e) {
+    net::post(self->ws_.get_executor(), [self, id, name, e] {
+      if (e.ok) {
+        json ack = {{"type", "ack"}, {"command", name}, {"message", std::string(e.message_str())}};
+        if (id != 0) ack["id"] = id;
+        self->reply(ack);
+      } else {
+        self->reply_error({std::string(e.code_str()), std::string(e.message_str()), ""}, id);
+      }
+    });
+  });
+}
+
+void WsSession::handle_text(std::string_view text) {
+  std::int64_t id = 0;
+  auto msg = proto::parse_client_message(text, &id);
+  if (auto* err = std::get_if<proto::FieldError>(&msg)) {
+    reply_error(*err, id);
+    return;
+  }
+  if (auto* hello = std::get_if<proto::HelloMsg>(&msg)) {
+    handle_hello(*hello);
+    return;
+  }
+  if (!greeted_) {
+    reply_error({"missing_field", "send a hello first: {\"type\":\"hello\",\"protocol\":\"1.0\",\"role\":\"observer\"}", "type"}, id);
+    return;
+  }
+  if (!is_pilot()) {
+    const auto holder = gateway_.lease().info();
+    reply_error({"not_pilot",
+                 "this session is an observer and cannot command the vehicle" +
+                     (holder.held ? "; the pilot is '" + holder.name + "'" : std::string(
+                                        "; send a hello with role 'pilot' to take the lease")),
+                 "type"},
+                id);
+    return;
+  }
+  if (auto* in = std::get_if<proto::InputMsg>(&msg)) {
+    gateway_.input(in->input);
+    return;
+  }
+  ControlCommand c;
+  if (std::holds_alternative<proto::ArmMsg>(msg)) {
+    c.kind = ControlCommand::Kind::kArm;
+    run_command(c, id, "arm");
+  } else if (std::holds_alternative<proto::DisarmMsg>(msg)) {
+    c.kind = ControlCommand::Kind::kDisarm;
+    run_command(c, id, "disarm");
+  } else if (auto* m = std::get_if<proto::SetModeMsg>(&msg)) {
+    c.kind = ControlCommand::Kind::kSetMode;
+    c.mode = m->mode;
+    run_command(c, id, "set_mode");
+  } else if (std::holds_alternative<proto::ReleasePilotMsg>(msg)) {
+    role_ = proto::Role::kObserver;
+    if (gateway_.lease().release_ws(id_)) gateway_.pilot_lost();
+    json ack = {{"type", "ack"}, {"command", "release_pilot"}, {"message", "you are an observer now"}};
+    if (id != 0) ack["id"] = id;
+    reply(ack);
+  }
+}
+
+void WsSession::send_reliable(std::shared_ptr<const std::string> msg) {
+  net::post(ws_.get_executor(),
+            [self = shared_from_this(), msg = std::move(msg)]() mutable { self->queue_reliable(std::move(msg)); });
+}
+
+void WsSession::send_telemetry(std::shared_ptr<const std::string> msg) {
+  net::post(ws_.get_executor(), [self = shared_from_this(), msg = std::move(msg)]() mutable {
+    if (self->closing_ || !self->greeted_) return;
+    self->telemetry_ = std::move(msg);  // newest wins: an unsent older frame is simply replaced
+    self->do_write();
+  });
+}
+
+void WsSession::queue_reliable(std::shared_ptr<const std::string> msg) {
+  if (closing_) return;
+  reliable_bytes_ += msg->size();
+  reliable_.push_back(std::move(msg));
+  if (reliable_.size() > cfg_.ws_backlog_messages || reliable_bytes_ > cfg_.ws_backlog_bytes) {
+    // The client cannot keep up with messages that must not be dropped: cut it, say why.
+    closing_ = true;
+    reliable_.clear();
+    telemetry_.reset();
+    ws_.async_close(websocket::close_reason(websocket::close_code::policy_error,
+                                            "reliable backlog limit passed; reconnect"),
+                    [self = shared_from_this()](error_code) { self->finish(); });
+    return;
+  }
+  do_write();
+}
+
+void WsSession::do_write() {
+  if (writing_ || closing_) return;
+  std::shared_ptr<const std::string> next;
+  writing_reliable_ = !reliable_.empty();
+  if (writing_reliable_) {
+    next = reliable_.front();
+  } else if (telemetry_) {
+    next = std::move(telemetry_);
+    telemetry_.reset();
+  } else {
+    return;
+  }
+  writing_ = true;
+  ws_.text(true);
+  ws_.async_write(net::buffer(*next), [self = shared_from_this(), next](error_code ec, std::size_t n) {
+    self->on_write(ec, n);
+  });
+}
+
+void WsSession::on_write(error_code ec, std::size_t) {
+  writing_ = false;
+  if (ec) {
+    finish();
+    return;
+  }
+  // The reliable front stays queued until its write completes, so it is never lost mid-way.
+  if (writing_reliable_ && !reliable_.empty()) {
+    reliable_bytes_ -= reliable_.front()->size();
+    reliable_.pop_front();
+  }
+  do_write();
+}
+
+void WsSession::finish() {
+  if (finished_) return;
+  finished_ = true;
+  closing_ = true;
+  hub_.leave(id_);
+  if (gateway_.lease().release_ws(id_)) gateway_.pilot_lost();
+}
+
+}  // namespace scorpion::server

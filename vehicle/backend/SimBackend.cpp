@@ -1,0 +1,141 @@
+#include "vehicle/backend/SimBackend.hpp"
+
+#include <cmath>
+
+namespace scorpion::vehicle::backend {
+
+namespace {
+
+sim::Environment environment_from(const sim::SimConfig& c) {
+  sim::Environment env;
+  env.current_ned = {c.current_ned[0], c.current_ned[1], c.current_ned[2]};
+  env.seabed_depth_m = c.seabed_depth_m;
+  return env;
+}
+
+sim::ThrusterModelConfig thruster_config_from(const sim::SimConfig& c) {
+  sim::ThrusterModelConfig t;
+  t.supply_voltage_v = c.bus_voltage_v;
+  t.source_resistance_ohm = c.source_resistance_ohm;
+  return t;
+}
+
+sim::SensorConfig sensor_config_from(const sim::SimConfig& c) {
+  sim::SensorConfig s;
+  s.seed = c.seed;
+  s.position_source = c.position_source;
+  return s;
+}
+
+}  // namespace
+
+sim::SimConfig SimBackend::validated(const sim::SimConfig& config) {
+  config.validate();
+  return config;
+}
+
+SimBackend::SimBackend(const sim::SimConfig& config, const core::Clock& clock,
+                       const allocation::ThrusterLayout& layout)
+    : config_(validated(config)),
+      clock_(clock),
+      physics_(sim::HydroParams::preset(config_.hydro_preset), layout, environment_from(config_)),
+      thrusters_(layout, thruster_config_from(config_)),
+      sensors_(sensor_config_from(config_)),
+      thruster_count_(layout.size()),
+      step_ns_(config_.step_ns()),
+      step_s_(static_cast<double>(config_.step_ns()) * 1e-9),
+      command_(allocation::ThrustVector::Zero(layout.size())) {
+  sim::BodyState s;
+  s.position_ned = {0, 0, config_.initial_depth_m};
+  physics_.reset(s);
+}
+
+BackendCapabilities SimBackend::capabilities() const {
+  return {.per_thruster_outputs = true,
+          .has_position = config_.position_source,
+          .thruster_count = thruster_count_};
+}
+
+std::error_code SimBackend::configure() {
+  if (lifecycle_ == Lifecycle::finalized) {
+    return std::make_error_code(std::errc::operation_not_permitted);
+  }
+  if (lifecycle_ == Lifecycle::active)
+    return std::make_error_code(std::errc::device_or_resource_busy);
+  lifecycle_ = Lifecycle::inactive;
+  return {};
+}
+
+std::error_code SimBackend::activate() {
+  if (lifecycle_ == Lifecycle::active) return {};
+  if (lifecycle_ != Lifecycle::inactive) {
+    return std::make_error_code(std::errc::operation_not_permitted);
+  }
+  lifecycle_ = Lifecycle::active;
+  return {};
+}
+
+std::error_code SimBackend::deactivate() {
+  go_neutral();
+  if (lifecycle_ == Lifecycle::active) lifecycle_ = Lifecycle::inactive;
+  return {};
+}
+
+void SimBackend::shutdown() {
+  go_neutral();
+  lifecycle_ = Lifecycle::finalized;
+}
+
+std::error_code SimBackend::write(const core::ActuatorCommand& cmd) {
+  if (cmd.neutral) {
+    go_neutral();
+    return {};
+  }
+  if (lifecycle_ != Lifecycle::active) {
+    go_neutral();
+    return std::make_error_code(std::errc::operation_not_permitted);
+  }
+  if (cmd.thruster_count != thruster_count_) {
+    go_neutral();
+    return std::make_error_code(std::errc::invalid_argument);
+  }
+  for (int i = 0; i < thruster_count_; ++i) command_[i] = cmd.thrust_n[static_cast<std::size_t>(i)];
+  return thrusters_.set_commands(command_);
+}
+
+std::error_code SimBackend::set_current_ned(const Eigen::Vector3d& current) {
+  if (!current.allFinite() || current.cwiseAbs().maxCoeff() > 3) {
+    return std::make_error_code(std::errc::invalid_argument);
+  }
+  physics_.set_current_ned(current);
+  return {};
+}
+
+core::VehicleState SimBackend::read(std::int64_t now_mono_ns) {
+  if (!started_) {
+    started_ = true;
+    physics_t_ns_ = now_mono_ns;
+  }
+  // Whole steps only: the state lags now by less than one step, and the remainder is
+  // carried to the next read, so the physics never depends on how often we are read.
+  while (physics_t_ns_ + step_ns_ <= now_mono_ns) {
+    thrusters_.step(step_s_);
+    physics_.set_thrusts(thrusters_.delivered());
+    physics_.step(step_s_);
+    physics_t_ns_ += step_ns_;
+  }
+
+  core::VehicleState s;
+  s.t_mono_ns = now_mono_ns;
+  s.t_utc_us = clock_.now_utc_us() - (clock_.now_mono_ns() - now_mono_ns) / 1000;
+  sensors_.sample(now_mono_ns, physics_.state(), s);
+  s.bus_voltage_v = thrusters_.bus_voltage_v();
+  s.bus_current_a = thrusters_.bus_current_a();
+  s.thruster_count = thruster_count_;
+  for (int i = 0; i < thruster_count_; ++i) {
+    s.thrust_n[static_cast<std::size_t>(i)] = thrusters_.delivered()[i];
+  }
+  return s;
+}
+
+}  // namespace scorpion::vehicle::backend

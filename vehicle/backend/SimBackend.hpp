@@ -1,0 +1,82 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <system_error>
+
+#include <Eigen/Core>
+
+#include "vehicle/allocation/ThrusterLayout.hpp"
+#include "vehicle/backend/VehicleBackend.hpp"
+#include "vehicle/core/Clock.hpp"
+#include "vehicle/sim/RigidBodySim.hpp"
+#include "vehicle/sim/SensorModel.hpp"
+#include "vehicle/sim/SimConfig.hpp"
+#include "vehicle/sim/ThrusterModel.hpp"
+
+namespace scorpion::vehicle::backend {
+
+// The built-in simulator as a backend: 6-DoF physics, T200 thruster model, simulated sensors.
+// read(now) advances the physics in fixed steps (SimConfig::step_s) up to now, so the
+// physics does not depend on the control rate; the first read only sets the time origin.
+//
+// Thread-safety: none. read(), write(), the lifecycle calls and the set_* methods must all
+// come from the control-loop thread; other threads (the server) pass requests through the
+// control loop's command queue rather than calling in here.
+class SimBackend final : public VehicleBackend {
+ public:
+  // Throws std::invalid_argument naming the field when the configuration is unusable. The
+  // clock only supplies t_utc_us beside the t_mono_ns given to read().
+  SimBackend(const sim::SimConfig& config, const core::Clock& clock,
+             const allocation::ThrusterLayout& layout = allocation::vectored_6dof_layout());
+
+  [[nodiscard]] std::string name() const override { return "sim"; }
+  [[nodiscard]] BackendCapabilities capabilities() const override;
+
+  std::error_code configure() override;
+  std::error_code activate() override;
+  std::error_code deactivate() override;
+  void shutdown() override;
+  [[nodiscard]] bool active() const override { return lifecycle_ == Lifecycle::active; }
+
+  core::VehicleState read(std::int64_t now_mono_ns) override;
+  // Per-thruster thrusts in N (layout order). Neutral is always accepted. Not active ->
+  // std::errc::operation_not_permitted; wrong thruster_count or non-finite thrust ->
+  // std::errc::invalid_argument; in both cases the outputs go neutral.
+  std::error_code write(const core::ActuatorCommand& cmd) override;
+
+  // The true state of the hull (for tests and the simulator's own views, never for control).
+  [[nodiscard]] const sim::BodyState& truth() const { return physics_.state(); }
+  [[nodiscard]] const sim::RigidBodySim& physics() const { return physics_; }
+  [[nodiscard]] const sim::ThrusterModel& thrusters() const { return thrusters_; }
+  // What the thrusters are being told now (the delivered thrust follows with its lag).
+  [[nodiscard]] const allocation::ThrustVector& commanded_thrust() const {
+    return thrusters_.commanded();
+  }
+
+  // Steady water current in NED, m/s; std::errc::invalid_argument unless finite and within
+  // 3 m/s per component.
+  std::error_code set_current_ned(const Eigen::Vector3d& current);
+  void set_leak(bool leak) { sensors_.set_leak(leak); }
+
+ private:
+  enum class Lifecycle { unconfigured, inactive, active, finalized };
+
+  static sim::SimConfig validated(const sim::SimConfig& config);
+  void go_neutral() { thrusters_.set_neutral(); }
+
+  sim::SimConfig config_;
+  const core::Clock& clock_;
+  sim::RigidBodySim physics_;
+  sim::ThrusterModel thrusters_;
+  sim::SensorModel sensors_;
+  int thruster_count_;
+  std::int64_t step_ns_;
+  double step_s_;
+  Lifecycle lifecycle_ = Lifecycle::unconfigured;
+  bool started_ = false;
+  std::int64_t physics_t_ns_ = 0;
+  allocation::ThrustVector command_;
+};
+
+}  // namespace scorpion::vehicle::backend

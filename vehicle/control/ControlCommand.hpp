@@ -1,0 +1,26 @@
+#pragma once
+
+#include <cstdint>
+
+#include "vehicle/control/ControlMode.hpp"
+#include "vehicle/control/PilotInput.hpp"
+
+namespace scorpion::vehicle::control {
+
+// A request from the network side, applied by the control loop at the start of a cycle.
+struct ControlCommand {
+  enum class Kind {
+    kInput,         // a pilot snapshot
+    kArm,
+    kDisarm,
+    kSetMode,
+    kPilotChanged,  // a new pilot took the lease: fresh sequence numbers, neutral until input
+    kPilotLost,     // the pilot's socket closed or its lease ran out: neutral now
+  };
+  Kind kind = Kind::kInput;
+  std::uint64_t id = 0;  // echoed in the ControlEvent that answers it (0 = no answer wanted)
+  ControlMode mode = ControlMode::kManual;
+  PilotInput input{};
+};
+
+}  // namespace scorpion::vehicle::control

@@ -1,0 +1,280 @@
+#include "vehicle/control/ControlLoop.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace scorpion::vehicle::control {
+
+ControlLoop::ControlLoop(const ControlLoopConfig& cfg, core::Clock& clock,
+                         backend::VehicleBackend& backend, AllocationStage& allocation)
+    : cfg_(cfg),
+      clock_(clock),
+      backend_(backend),
+      allocator_(allocation),
+      mapping_(cfg.mapping),
+      modes_(cfg.gains),
+      watchdog_(cfg.input_timeout_s, cfg.failsafe_disarm_s),
+      mode_(cfg.initial_mode),
+      gain_(cfg.initial_gain) {}
+
+ControlLoop::~ControlLoop() { stop(); }
+
+void ControlLoop::start() {
+  if (running_.exchange(true)) return;
+  thread_ = std::thread([this] { run(); });
+}
+
+void ControlLoop::stop() {
+  if (running_.exchange(false) && thread_.joinable()) thread_.join();
+  // Whatever the sticks said last, the final write is neutral.
+  core::ActuatorCommand neutral;
+  neutral.t_mono_ns = clock_.now_mono_ns();
+  neutral.thruster_count = backend_.capabilities().thruster_count;
+  backend_.write(neutral);
+}
+
+void ControlLoop::run() {
+  const auto period_ns = static_cast<std::int64_t>(1e9 / cfg_.rate_hz);
+  std::int64_t next = clock_.now_mono_ns();
+  while (running_.load(std::memory_order_relaxed)) {
+    step();
+    next += period_ns;
+    const std::int64_t now = clock_.now_mono_ns();
+    // After an overrun, start counting again from now rather than bursting to catch up.
+    if (next < now) next = now;
+    clock_.sleep_until_mono_ns(next);
+  }
+}
+
+void ControlLoop::emit(ControlEvent::Kind kind, std::uint64_t id, bool ok,
+                       safety::AlertSeverity sev, std::string_view code,
+                       std::string_view message) {
+  ControlEvent e;
+  e.kind = kind;
+  e.t_mono_ns = clock_.now_mono_ns();
+  e.t_utc_us = clock_.now_utc_us();
+  e.command_id = id;
+  e.ok = ok;
+  e.severity = sev;
+  e.set_code(code);
+  e.set_message(message);
+  e.armed = armed_;
+  e.mode = mode_;
+  e.input_stale = stale_;
+  events_.push(e);
+}
+
+void ControlLoop::go_neutral_and_clear() {
+  modes_.clear();
+  input_ = PilotInput{};
+}
+
+void ControlLoop::arm(std::uint64_t id, std::int64_t now) {
+  using K = ControlEvent::Kind;
+  if (armed_) {
+    emit(K::kCommandResult, id, true, safety::AlertSeverity::kInfo, "ok", "already armed");
+    return;
+  }
+  if (!watchdog_.stale(now) && mapping_.any_stick_deflected(input_)) {
+    emit(K::kCommandResult, id, false, safety::AlertSeverity::kWarning, "arm_refused",
+         "arming refused: a stick is outside its dead zone; centre the sticks and try again");
+    return;
+  }
+  if (!have_state_) {
+    emit(K::kCommandResult, id, false, safety::AlertSeverity::kWarning, "arm_refused",
+         "arming refused: no measurement from the vehicle yet; wait for telemetry");
+    return;
+  }
+  if (const auto ec = backend_.activate()) {
+    char msg[160];
+    std::snprintf(msg, sizeof msg, "arming refused: backend '%s' did not activate (%s)",
+                  backend_.name().c_str(), ec.message().c_str());
+    emit(K::kCommandResult, id, false, safety::AlertSeverity::kWarning, "arm_refused", msg);
+    return;
+  }
+  armed_ = true;
+  modes_.capture(last_state_);
+  if (watchdog_.stale(now)) input_ = PilotInput{};  // no live input: start from centred sticks
+  emit(K::kStateChanged, 0, true, safety::AlertSeverity::kInfo, "armed", "armed");
+  emit(K::kCommandResult, id, true, safety::AlertSeverity::kInfo, "ok", "armed");
+}
+
+void ControlLoop::disarm(std::uint64_t id, std::string_view why) {
+  using K = ControlEvent::Kind;
+  const bool was = armed_;
+  armed_ = false;
+  backend_.deactivate();
+  modes_.clear();
+  if (was) emit(K::kStateChanged, 0, true, safety::AlertSeverity::kInfo, "disarmed", why);
+  if (id != 0) emit(K::kCommandResult, id, true, safety::AlertSeverity::kInfo, "ok", why);
+}
+
+void ControlLoop::set_mode(ControlMode m, std::uint64_t id) {
+  using K = ControlEvent::Kind;
+  if (m != mode_) {
+    mode_ = m;
+    // Holds start from where the vehicle is, so the switch does not kick.
+    if (have_state_) modes_.capture(last_state_);
+    emit(K::kStateChanged, 0, true, safety::AlertSeverity::kInfo, "mode", to_string(m));
+  }
+  emit(K::kCommandResult, id, true, safety::AlertSeverity::kInfo, "ok", to_string(m));
+}
+
+void ControlLoop::apply_input(const PilotInput& in) {
+  // Sequence numbers must rise: a late or replayed snapshot is dropped.
+  if (in.seq <= input_.seq) return;
+  std::array<ButtonAction, 8> actions{};
+  const int n = mapping_.pressed_actions(input_, in, actions);
+  const bool was_stale = watchdog_.stale(in.t_rx_mono_ns);
+  input_ = in;
+  watchdog_.fed(in.t_rx_mono_ns);
+  if (was_stale && armed_ && have_state_) modes_.capture(last_state_);
+  for (int i = 0; i < n; ++i) {
+    switch (actions[static_cast<std::size_t>(i)]) {
+      case ButtonAction::kArm:
+        arm(0, in.t_rx_mono_ns);
+        break;
+      case ButtonAction::kDisarm:
+        disarm(0, "disarmed by the pilot's button");
+        break;
+      case ButtonAction::kManual:
+        set_mode(ControlMode::kManual, 0);
+        break;
+      case ButtonAction::kStabilize:
+        set_mode(ControlMode::kStabilize, 0);
+        break;
+      case ButtonAction::kDepthHold:
+        set_mode(ControlMode::kDepthHold, 0);
+        break;
+      case ButtonAction::kGainUp:
+        gain_ = std::min(1.0, gain_ + 0.25);
+        break;
+      case ButtonAction::kGainDown:
+        gain_ = std::max(0.25, gain_ - 0.25);
+        break;
+      case ButtonAction::kNone:
+        break;
+    }
+  }
+}
+
+void ControlLoop::apply(const ControlCommand& cmd, std::int64_t now) {
+  using K = ControlEvent::Kind;
+  switch (cmd.kind) {
+    case ControlCommand::Kind::kInput:
+      apply_input(cmd.input);
+      break;
+    case ControlCommand::Kind::kArm:
+      arm(cmd.id, now);
+      break;
+    case ControlCommand::Kind::kDisarm:
+      disarm(cmd.id, "disarmed");
+      break;
+    case ControlCommand::Kind::kSetMode:
+      set_mode(cmd.mode, cmd.id);
+      break;
+    case ControlCommand::Kind::kPilotChanged:
+      // A new pilot starts its own sequence numbers and must send input before it drives.
+      go_neutral_and_clear();
+      watchdog_.forget();
+      watchdog_.restart(now - static_cast<std::int64_t>(cfg_.input_timeout_s * 1e9) - 1);
+      if (cmd.id != 0) emit(K::kCommandResult, cmd.id, true, safety::AlertSeverity::kInfo, "ok", "pilot changed");
+      break;
+    case ControlCommand::Kind::kPilotLost:
+      go_neutral_and_clear();
+      watchdog_.forget();
+      watchdog_.restart(now - static_cast<std::int64_t>(cfg_.input_timeout_s * 1e9) - 1);
+      if (armed_) {
+        emit(K::kAlert, 0, true, safety::AlertSeverity::kCritical, "pilot_lost",
+             "pilot link lost: thrusters neutral, holds cleared; the vehicle disarms if no pilot "
+             "returns");
+      }
+      break;
+  }
+}
+
+void ControlLoop::step() {
+  using K = ControlEvent::Kind;
+  const std::int64_t now = clock_.now_mono_ns();
+  const double dt =
+      last_step_ns_ == 0 ? 1.0 / cfg_.rate_hz
+                         : std::clamp(static_cast<double>(now - last_step_ns_) * 1e-9, 0.0, 0.05);
+  last_step_ns_ = now;
+  ++cycle_;
+
+  commands_.try_drain([&](const ControlCommand& c) { apply(c, now); });
+
+  const core::VehicleState s = backend_.read(now);
+  last_state_ = s;
+  have_state_ = true;
+
+  const bool stale = watchdog_.stale(now);
+  if (stale != stale_) {
+    stale_ = stale;
+    if (armed_ && stale) {
+      go_neutral_and_clear();
+      emit(K::kAlert, 0, true, safety::AlertSeverity::kCritical, "input_stale",
+           "no valid pilot input for more than the input timeout: thrusters neutral, holds "
+           "cleared");
+    }
+    emit(K::kStateChanged, 0, true, safety::AlertSeverity::kInfo, "input", stale ? "stale" : "live");
+  }
+  if (armed_ && stale && watchdog_.disarm_due(now)) {
+    disarm(0, "disarmed by the pilot-input failsafe");
+    emit(K::kAlert, 0, true, safety::AlertSeverity::kWarning, "failsafe_disarm",
+         "disarmed: pilot input stale for longer than the failsafe time");
+  }
+
+  allocation::Wrench demand = allocation::Wrench::Zero();
+  const allocation::Wrench& cap = allocator_.axis_capacity();
+  core::ActuatorCommand cmd;
+  cmd.t_mono_ns = now;
+  cmd.thruster_count = s.thruster_count;
+  if (armed_ && !stale) {
+    demand = modes_.compute(mode_, mapping_.demand(input_), gain_, cap, s, dt);
+    allocator_.solve(demand, dt, result_);
+    modes_.back_calculate(result_.achieved, dt);
+    cmd.neutral = false;
+    cmd.thruster_count = static_cast<int>(result_.thrust_n.size());
+    for (int i = 0; i < cmd.thruster_count; ++i) {
+      cmd.thrust_n[static_cast<std::size_t>(i)] = result_.thrust_n[i];
+    }
+  } else {
+    result_.achieved.setZero();
+    result_.thrust_n.setZero();
+  }
+  if (const auto ec = backend_.write(cmd); ec && armed_) {
+    disarm(0, "disarmed: the backend refused a write");
+    emit(K::kAlert, 0, true, safety::AlertSeverity::kCritical, "backend_write",
+         "the vehicle backend refused the thruster command; disarmed, check the backend");
+  }
+
+  snap_.cycle = cycle_;
+  snap_.state = s;
+  snap_.armed = armed_;
+  snap_.mode = mode_;
+  snap_.input_stale = stale_;
+  snap_.input_age_s = watchdog_.has_input() ? watchdog_.age_s(now) : -1.0;
+  snap_.input_seq = input_.seq;
+  snap_.gain = gain_;
+  for (int k = 0; k < 6; ++k) {
+    snap_.wrench_demand[static_cast<std::size_t>(k)] = demand[k];
+    snap_.wrench_achieved[static_cast<std::size_t>(k)] = result_.achieved[k];
+    snap_.axis_capacity[static_cast<std::size_t>(k)] = cap[k];
+  }
+  snap_.thruster_count = cmd.thruster_count;
+  for (int i = 0; i < cmd.thruster_count && i < core::kMaxThrusters; ++i) {
+    snap_.thrust_cmd_n[static_cast<std::size_t>(i)] = cmd.neutral ? 0.0 : cmd.thrust_n[static_cast<std::size_t>(i)];
+    snap_.thrust_max_n[static_cast<std::size_t>(i)] = allocator_.upper_limit(i);
+  }
+  const auto& sp = modes_.setpoints();
+  snap_.depth_held = sp.depth_held;
+  snap_.depth_setpoint_m = sp.depth_m;
+  snap_.heading_held = sp.heading_held;
+  snap_.heading_setpoint_rad = sp.heading_rad;
+  snap_.loop_period_s = dt;
+  snapshot_.publish(snap_);
+}
+
+}  // namespace scorpion::vehicle::control

@@ -1,0 +1,86 @@
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <thread>
+
+#include "vehicle/backend/VehicleBackend.hpp"
+#include "vehicle/control/AllocationStage.hpp"
+#include "vehicle/control/ControlCommand.hpp"
+#include "vehicle/control/ControlEvent.hpp"
+#include "vehicle/control/ControlLoopConfig.hpp"
+#include "vehicle/control/ControlSnapshot.hpp"
+#include "vehicle/core/Clock.hpp"
+#include "vehicle/core/CommandQueue.hpp"
+#include "vehicle/core/EventRing.hpp"
+#include "vehicle/core/LatestValue.hpp"
+#include "vehicle/safety/InputWatchdog.hpp"
+
+namespace scorpion::vehicle::control {
+
+// The fixed-rate loop: commands -> backend read -> mode logic -> allocation -> safety ->
+// backend write -> publish. It runs on its own thread (start/stop) or is stepped by a test
+// with a ManualClock; it never blocks on I/O and never allocates in the steady state.
+class ControlLoop {
+ public:
+  using Events = core::EventRing<ControlEvent, 512>;
+
+  ControlLoop(const ControlLoopConfig& cfg, core::Clock& clock, backend::VehicleBackend& backend,
+              AllocationStage& allocation);
+  ~ControlLoop();
+  ControlLoop(const ControlLoop&) = delete;
+  ControlLoop& operator=(const ControlLoop&) = delete;
+
+  void start();
+  // Stops the thread; the last thing written to the backend is neutral.
+  void stop();
+  // One cycle at the clock's current time.
+  void step();
+
+  // From any thread: false when the queue is full.
+  bool submit(const ControlCommand& cmd) { return commands_.push(cmd); }
+  [[nodiscard]] const core::LatestValue<ControlSnapshot>& snapshots() const { return snapshot_; }
+  [[nodiscard]] const Events& events() const { return events_; }
+  [[nodiscard]] const ControlLoopConfig& config() const { return cfg_; }
+
+ private:
+  void apply(const ControlCommand& cmd, std::int64_t now);
+  void apply_input(const PilotInput& in);
+  void arm(std::uint64_t id, std::int64_t now);
+  void disarm(std::uint64_t id, std::string_view why);
+  void set_mode(ControlMode m, std::uint64_t id);
+  void go_neutral_and_clear();
+  void emit(ControlEvent::Kind kind, std::uint64_t id, bool ok, safety::AlertSeverity sev,
+            std::string_view code, std::string_view message);
+  void run();
+
+  ControlLoopConfig cfg_;
+  core::Clock& clock_;
+  backend::VehicleBackend& backend_;
+  AllocationStage& allocator_;
+  InputMapping mapping_;
+  ModeController modes_;
+  safety::InputWatchdog watchdog_;
+
+  core::CommandQueue<ControlCommand, 64> commands_;
+  core::LatestValue<ControlSnapshot> snapshot_;
+  Events events_;
+
+  // Loop state, touched only by the loop's thread (or the test that steps it).
+  ControlSnapshot snap_{};
+  PilotInput input_{};
+  core::VehicleState last_state_{};
+  bool have_state_ = false;
+  bool armed_ = false;
+  bool stale_ = true;
+  ControlMode mode_;
+  double gain_;
+  std::int64_t last_step_ns_ = 0;
+  std::uint64_t cycle_ = 0;
+  AllocationStage::Output result_{};
+
+  std::atomic<bool> running_{false};
+  std::thread thread_;
+};
+
+}  // namespace scorpion::vehicle::control

@@ -1,0 +1,24 @@
+#include "vehicle/control/ControlMode.hpp"
+
+namespace scorpion::vehicle::control {
+
+std::string_view to_string(ControlMode m) {
+  switch (m) {
+    case ControlMode::kManual:
+      return "manual";
+    case ControlMode::kStabilize:
+      return "stabilize";
+    case ControlMode::kDepthHold:
+      return "depth_hold";
+  }
+  return "manual";
+}
+
+std::optional<ControlMode> control_mode_from_string(std::string_view s) {
+  if (s == "manual") return ControlMode::kManual;
+  if (s == "stabilize") return ControlMode::kStabilize;
+  if (s == "depth_hold") return ControlMode::kDepthHold;
+  return std::nullopt;
+}
+
+}  // namespace scorpion::vehicle::control

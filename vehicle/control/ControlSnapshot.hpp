@@ -1,0 +1,34 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "vehicle/control/ControlMode.hpp"
+#include "vehicle/core/VehicleState.hpp"
+
+namespace scorpion::vehicle::control {
+
+// Everything the control loop publishes once per cycle (plain data for LatestValue).
+struct ControlSnapshot {
+  std::uint64_t cycle = 0;
+  core::VehicleState state{};
+  bool armed = false;
+  ControlMode mode = ControlMode::kManual;
+  bool input_stale = true;
+  double input_age_s = 0;
+  std::int64_t input_seq = 0;
+  double gain = 1.0;
+  std::array<double, 6> wrench_demand{};
+  std::array<double, 6> wrench_achieved{};
+  std::array<double, 6> axis_capacity{};
+  int thruster_count = 0;
+  std::array<double, core::kMaxThrusters> thrust_cmd_n{};
+  std::array<double, core::kMaxThrusters> thrust_max_n{};  // forward limit, for percentages
+  bool depth_held = false;
+  double depth_setpoint_m = 0;
+  bool heading_held = false;
+  double heading_setpoint_rad = 0;
+  double loop_period_s = 0;
+};
+
+}  // namespace scorpion::vehicle::control

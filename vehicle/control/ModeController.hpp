@@ -1,0 +1,62 @@
+#pragma once
+
+#include "vehicle/allocation/EffectivenessMatrix.hpp"
+#include "vehicle/control/ControlMode.hpp"
+#include "vehicle/control/InputMapping.hpp"
+#include "vehicle/control/Pid.hpp"
+#include "vehicle/core/VehicleState.hpp"
+
+namespace scorpion::vehicle::control {
+
+struct ModeGains {
+  PidGains depth{150.0, 30.0, 90.0, 40.0, 0.0, 2.0};      // N per m, N per m s, N per m/s
+  PidGains roll{14.0, 1.0, 3.0, 2.0, 0.0, 2.0};           // N m per rad
+  PidGains pitch{14.0, 1.0, 3.0, 2.0, 0.0, 2.0};
+  PidGains yaw_rate{8.0, 2.0, 0.0, 3.0, 0.0, 2.0};        // N m per rad/s
+  double heading_kp = 1.5;          // rad/s of yaw rate per rad of heading error
+  double max_yaw_rate = 1.0;        // rad/s at full stick
+  double max_depth_rate = 0.5;      // m/s at full stick (depth hold)
+  double depth_capture_speed = 0.05;  // m/s: depth is captured once the vehicle is this slow
+};
+
+// What a mode holds, for telemetry and for bumpless switching.
+struct Setpoints {
+  bool depth_held = false;
+  double depth_m = 0;
+  bool heading_held = false;
+  double heading_rad = 0;
+};
+
+// Turns the pilot's shaped sticks and the measured state into a body wrench, per mode:
+// manual is thrust straight from the sticks; stabilize levels roll/pitch, yaw stick is a
+// yaw rate and the heading is held when the stick is released; depth hold adds a depth
+// setpoint moved by the heave stick.
+class ModeController {
+ public:
+  explicit ModeController(const ModeGains& g = {}) : g_(g) { reset_gains(); }
+
+  void set_gains(const ModeGains& g) {
+    g_ = g;
+    reset_gains();
+  }
+  // Starts every hold from the measured state (on arming and on a mode change).
+  void capture(const core::VehicleState& s);
+  void clear();
+
+  allocation::Wrench compute(ControlMode mode, const StickDemand& d, double gain,
+                             const allocation::Wrench& capacity, const core::VehicleState& s,
+                             double dt);
+  void back_calculate(const allocation::Wrench& achieved, double dt);
+  [[nodiscard]] const Setpoints& setpoints() const { return sp_; }
+
+ private:
+  void reset_gains();
+
+  ModeGains g_;
+  Pid depth_, roll_, pitch_, yaw_rate_;
+  Setpoints sp_;
+  double depth_force_ned_ = 0;  // last depth-loop output, world z
+  bool depth_active_ = false, roll_active_ = false, yaw_active_ = false;
+};
+
+}  // namespace scorpion::vehicle::control

@@ -1,0 +1,54 @@
+#include "vehicle/sim/SimConfig.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "vehicle/sim/HydroParams.hpp"
+
+namespace scorpion::vehicle::sim {
+
+namespace {
+
+void require(bool ok, const std::string& field, double value, const std::string& allowed) {
+  if (!ok) {
+    throw std::invalid_argument("simulator config: " + field + " = " + std::to_string(value) +
+                                " is not allowed (" + allowed + ")");
+  }
+}
+
+}  // namespace
+
+void SimConfig::validate() const {
+  bool known = false;
+  std::string names;
+  for (const auto& n : HydroParams::preset_names()) {
+    known = known || n == hydro_preset;
+    names += (names.empty() ? "" : ", ") + n;
+  }
+  if (!known) {
+    throw std::invalid_argument("simulator config: hydro_preset = '" + hydro_preset +
+                                "' is not allowed (one of: " + names + ")");
+  }
+  require(std::isfinite(seabed_depth_m) && seabed_depth_m >= 1 && seabed_depth_m <= 1000,
+          "seabed_depth_m", seabed_depth_m, "1 to 1000 m");
+  require(std::isfinite(initial_depth_m) && initial_depth_m >= 0 &&
+              initial_depth_m <= seabed_depth_m - 0.5,
+          "initial_depth_m", initial_depth_m, "0 m to 0.5 m above the seabed_depth_m");
+  for (int i = 0; i < 3; ++i) {
+    const double c = current_ned[static_cast<std::size_t>(i)];
+    require(std::isfinite(c) && std::abs(c) <= 3, "current_ned[" + std::to_string(i) + "]", c,
+            "-3 to 3 m/s");
+  }
+  require(bus_voltage_v >= 10 && bus_voltage_v <= 20, "bus_voltage_v", bus_voltage_v,
+          "10 to 20 V, the range of the T200 tables");
+  require(source_resistance_ohm >= 0 && source_resistance_ohm <= 1, "source_resistance_ohm",
+          source_resistance_ohm, "0 to 1 ohm");
+  require(step_s >= 1e-4 && step_s <= 1e-2, "step_s", step_s,
+          "1e-4 to 1e-2 s; RK4 needs steps well under the fastest time constant");
+}
+
+std::int64_t SimConfig::step_ns() const {
+  return std::llround(step_s * 1e9);
+}
+
+}  // namespace scorpion::vehicle::sim
