@@ -1,1 +1,17 @@
-# integration tests
+# End-to-end tests: the real scorpiond on a free port, driven over REST and WebSocket by
+# node:test clients (ws, ajv from tests/package.json). They run in every build, sanitizers
+# included, since the server is what they exercise.
+find_program(NODE_EXECUTABLE node REQUIRED)
+set(SCORPION_NODE_MODULES ${PROJECT_SOURCE_DIR}/tests/node_modules)
+if(NOT EXISTS ${SCORPION_NODE_MODULES}/ws)
+  message(WARNING "tests/node_modules is missing: run package-scripts/setup.sh (npm ci in tests/)")
+endif()
+
+foreach(name rest ws_pilot ws_errors ws_failsafe lifecycle)
+  add_test(NAME integration.${name}
+           COMMAND ${NODE_EXECUTABLE} --test --test-reporter=spec
+                   ${CMAKE_CURRENT_SOURCE_DIR}/${name}.test.mjs)
+  set_tests_properties(integration.${name} PROPERTIES
+    LABELS integration TIMEOUT 180
+    ENVIRONMENT "SCORPIOND=$<TARGET_FILE:scorpiond>;ASAN_OPTIONS=detect_leaks=1:abort_on_error=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+endforeach()

@@ -1,0 +1,131 @@
+// REST as a script uses it: state, lease, commands, errors, and the OpenAPI document.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { startServer } from './lib/scorpiond.mjs';
+
+let srv;
+before(async () => {
+  srv = await startServer();
+});
+after(async () => {
+  assert.equal(await srv.stop(), 0, 'scorpiond exits 0 on SIGTERM');
+});
+
+async function call(method, path, { body, token, raw } = {}) {
+  const headers = {};
+  if (token) headers.authorization = `Bearer ${token}`;
+  if (body !== undefined) headers['content-type'] = 'application/json';
+  const res = await fetch(srv.url + '/api/v1' + path, {
+    method,
+    headers,
+    body: raw ?? (body === undefined ? undefined : JSON.stringify(body)),
+  });
+  const text = await res.text();
+  return { status: res.status, json: text ? JSON.parse(text) : null, headers: res.headers };
+}
+
+function assertError(r, status, code) {
+  assert.equal(r.status, status, JSON.stringify(r.json));
+  assert.equal(r.json.error.code, code);
+  assert.equal(typeof r.json.error.message, 'string');
+  assert.ok(r.json.error.message.length > 10, 'the message says what to do');
+  assert.equal(typeof r.json.error.field, 'string');
+}
+
+test('GET /state has pose, velocities, depth, heading and time', async () => {
+  const r = await call('GET', '/state');
+  assert.equal(r.status, 200);
+  const s = r.json;
+  assert.equal(s.armed, false);
+  for (const k of ['x', 'y', 'z', 'roll', 'pitch', 'yaw']) assert.equal(typeof s.pose[k], 'number');
+  for (const k of ['u', 'v', 'w', 'p', 'q', 'r']) assert.equal(typeof s.velocity[k], 'number');
+  assert.ok(s.depth_m > 0.5 && s.depth_m < 5, `starts submerged (depth ${s.depth_m})`);
+  assert.ok(s.heading_deg >= 0 && s.heading_deg < 360);
+  assert.ok(s.t_utc_us > 1.6e15);
+  assert.equal(r.headers.get('content-type'), 'application/json');
+});
+
+test('GET /telemetry has thrusters, power and internal sensors', async () => {
+  const r = await call('GET', '/telemetry');
+  assert.equal(r.status, 200);
+  assert.equal(r.json.thrusters.length, 8);
+  assert.ok(r.json.power.voltage_v > 10);
+  assert.ok(r.json.internal.pressure_pa > 90000);
+});
+
+test('commands need the lease; a second pilot is told who holds it', async () => {
+  assertError(await call('POST', '/arm'), 401, 'bad_token');
+  const lease = await call('POST', '/pilot', { body: { name: 'script-a' } });
+  assert.equal(lease.status, 200);
+  assert.match(lease.json.token, /^[0-9a-f]{32}$/);
+  const other = await call('POST', '/pilot', { body: { name: 'script-b' } });
+  assertError(other, 409, 'pilot_taken');
+  assert.match(other.json.error.message, /script-a/);
+  assertError(await call('POST', '/arm', { token: 'deadbeef' }), 409, 'pilot_taken');
+
+  const token = lease.json.token;
+  const armed = await call('POST', '/arm', { token });
+  assert.equal(armed.status, 200, JSON.stringify(armed.json));
+  assert.equal(armed.json.armed, true);
+  const mode = await call('PUT', '/mode', { token, body: { mode: 'depth_hold' } });
+  assert.equal(mode.status, 200);
+  assert.equal(mode.json.mode, 'depth_hold');
+  assertError(await call('PUT', '/mode', { token, body: { mode: 'warp' } }), 400, 'unknown_mode');
+  const input = await call('POST', '/input', { token, body: { seq: 1, axes: [0, 0, 0, 0] } });
+  assert.equal(input.status, 200);
+  const bad = await call('POST', '/input', { token, body: { seq: 2, axes: [0, 'x'] } });
+  assertError(bad, 400, 'bad_type');
+  assert.equal(bad.json.error.field, 'axes[1]');
+  assertError(await call('POST', '/input', { token, body: { seq: 3, axes: [0, 3] } }), 400, 'out_of_range');
+  assertError(await call('POST', '/input', { token, raw: '{"seq": 4, "axes": [' }), 400, 'bad_json');
+  const dis = await call('POST', '/disarm', { token });
+  assert.equal(dis.json.armed, false);
+  assert.equal((await call('DELETE', '/pilot', { token })).status, 200);
+  assert.equal((await call('GET', '/state')).json.pilot, null);
+});
+
+test('a REST lease expires when its input goes stale', async () => {
+  const lease = await call('POST', '/pilot', { body: { name: 'sleepy' } });
+  assert.equal(lease.status, 200);
+  await new Promise((r) => setTimeout(r, 900));
+  assertError(await call('POST', '/arm', { token: lease.json.token }), 401, 'bad_token');
+  const again = await call('POST', '/pilot', { body: { name: 'next' } });
+  assert.equal(again.status, 200);
+  await call('DELETE', '/pilot', { token: again.json.token });
+});
+
+test('unknown paths and methods get JSON errors', async () => {
+  assertError(await call('GET', '/nope'), 404, 'not_found');
+  const r = await call('GET', '/arm');
+  assertError(r, 405, 'method_not_allowed');
+  assert.equal(r.headers.get('allow'), 'POST');
+});
+
+test('every operation in openapi.json is served, and only those', async () => {
+  const doc = (await call('GET', '/openapi.json')).json;
+  assert.match(doc.openapi, /^3\./);
+  const base = doc.servers[0].url;
+  assert.equal(base, '/api/v1');
+  for (const [p, ops] of Object.entries(doc.paths)) {
+    for (const method of Object.keys(ops)) {
+      const r = await fetch(srv.url + base + p, { method: method.toUpperCase() });
+      assert.ok(r.status !== 404 && r.status !== 405, `${method} ${p} answered ${r.status}`);
+      await r.arrayBuffer();
+    }
+    // Methods the document does not list are refused.
+    for (const method of ['get', 'post', 'put', 'delete'].filter((m) => !(m in ops))) {
+      const r = await fetch(srv.url + base + p, { method: method.toUpperCase() });
+      assert.equal(r.status, 405, `${method} ${p} is undocumented and must be 405`);
+      await r.arrayBuffer();
+    }
+  }
+});
+
+test('the console is served at / without anything from the internet', async () => {
+  const r = await fetch(srv.url + '/');
+  assert.equal(r.status, 200);
+  assert.match(r.headers.get('content-type'), /text\/html/);
+  const html = await r.text();
+  assert.doesNotMatch(html, /https?:\/\/(?!127\.0\.0\.1)[a-z]/i, 'no external URLs in the page');
+  assert.equal((await fetch(srv.url + '/../etc/passwd')).status === 200, false);
+});
