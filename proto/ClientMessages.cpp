@@ -55,8 +55,9 @@ bool read_input_fields(FieldReader& r, PilotInput& out) {
         return false;
       }
     } else {
-      r.fail("bad_type", field,
-             "field '" + field + "' must be a number in 0..1 or a boolean, got " + json_type_name(v));
+      r.fail(
+          "bad_type", field,
+          "field '" + field + "' must be a number in 0..1 or a boolean, got " + json_type_name(v));
       return false;
     }
     out.buttons[i] = d;
@@ -90,7 +91,8 @@ ClientMessage finish(FieldReader& r, Msg msg) {
 ClientMessage parse_client_message(std::string_view text, std::int64_t* error_id) {
   nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
   if (j.is_discarded()) {
-    return FieldError{"bad_json", "the message is not valid JSON; send one JSON object per frame", ""};
+    return FieldError{"bad_json", "the message is not valid JSON; send one JSON object per frame",
+                      ""};
   }
   FieldReader r(j);
   if (!r.ok()) return *r.error();
@@ -116,9 +118,9 @@ ClientMessage parse_client_message(std::string_view text, std::int64_t* error_id
       r.fail("out_of_range", "role", "role '" + role + "' is not known; use pilot or observer");
     }
     if (r.ok() && !protocol_compatible(m.protocol)) {
-      r.fail("protocol_mismatch", "protocol",
-             "protocol '" + m.protocol + "' is not supported; this server speaks " +
-                 kProtocolVersion);
+      r.fail(
+          "protocol_mismatch", "protocol",
+          "protocol '" + m.protocol + "' is not supported; this server speaks " + kProtocolVersion);
     }
     m.role = role == "pilot" ? Role::kPilot : Role::kObserver;
     return finish(r, m);

@@ -52,12 +52,12 @@ const nlohmann::json* FieldReader::find(std::string_view key, bool required) {
   return &*it;
 }
 
-bool FieldReader::number(std::string_view key, double& out, bool required, double min,
-                         double max) {
+bool FieldReader::number(std::string_view key, double& out, bool required, double min, double max) {
   const auto* v = find(key, required);
   if (v == nullptr) return false;
   if (!v->is_number()) {
-    fail("bad_type", path(key), "field '" + path(key) + "' must be a number, got " + json_type_name(*v));
+    fail("bad_type", path(key),
+         "field '" + path(key) + "' must be a number, got " + json_type_name(*v));
     return false;
   }
   const double d = v->get<double>();
@@ -76,11 +76,14 @@ bool FieldReader::integer(std::string_view key, long long& out, bool required, l
   const auto* v = find(key, required);
   if (v == nullptr) return false;
   if (!v->is_number_integer()) {
-    fail("bad_type", path(key), "field '" + path(key) + "' must be an integer, got " + json_type_name(*v));
+    fail("bad_type", path(key),
+         "field '" + path(key) + "' must be an integer, got " + json_type_name(*v));
     return false;
   }
-  if (v->is_number_unsigned() && v->get<unsigned long long>() > static_cast<unsigned long long>(max)) {
-    fail("out_of_range", path(key), "field '" + path(key) + "' is too large, at most " + std::to_string(max));
+  if (v->is_number_unsigned() &&
+      v->get<unsigned long long>() > static_cast<unsigned long long>(max)) {
+    fail("out_of_range", path(key),
+         "field '" + path(key) + "' is too large, at most " + std::to_string(max));
     return false;
   }
   const long long i = v->get<long long>();
@@ -98,7 +101,8 @@ bool FieldReader::boolean(std::string_view key, bool& out, bool required) {
   const auto* v = find(key, required);
   if (v == nullptr) return false;
   if (!v->is_boolean()) {
-    fail("bad_type", path(key), "field '" + path(key) + "' must be true or false, got " + json_type_name(*v));
+    fail("bad_type", path(key),
+         "field '" + path(key) + "' must be true or false, got " + json_type_name(*v));
     return false;
   }
   out = v->get<bool>();
@@ -110,7 +114,8 @@ bool FieldReader::string(std::string_view key, std::string& out, bool required,
   const auto* v = find(key, required);
   if (v == nullptr) return false;
   if (!v->is_string()) {
-    fail("bad_type", path(key), "field '" + path(key) + "' must be a string, got " + json_type_name(*v));
+    fail("bad_type", path(key),
+         "field '" + path(key) + "' must be a string, got " + json_type_name(*v));
     return false;
   }
   const auto& s = v->get_ref<const std::string&>();
@@ -128,7 +133,8 @@ const nlohmann::json* FieldReader::array(std::string_view key, bool required, st
   const auto* v = find(key, required);
   if (v == nullptr) return nullptr;
   if (!v->is_array()) {
-    fail("bad_type", path(key), "field '" + path(key) + "' must be an array, got " + json_type_name(*v));
+    fail("bad_type", path(key),
+         "field '" + path(key) + "' must be an array, got " + json_type_name(*v));
     return nullptr;
   }
   if (v->size() > max_len) {
@@ -144,7 +150,8 @@ const nlohmann::json* FieldReader::object(std::string_view key, bool required) {
   const auto* v = find(key, required);
   if (v == nullptr) return nullptr;
   if (!v->is_object()) {
-    fail("bad_type", path(key), "field '" + path(key) + "' must be an object, got " + json_type_name(*v));
+    fail("bad_type", path(key),
+         "field '" + path(key) + "' must be an object, got " + json_type_name(*v));
     return nullptr;
   }
   return v;

@@ -20,9 +20,12 @@ double heading_deg(double yaw) {
 
 json pose_json(const ControlSnapshot& s) {
   const auto e = vehicle::core::euler_zyx_from_quaternion(s.state.attitude_wxyz);
-  return {{"x", s.state.position_ned[0]}, {"y", s.state.position_ned[1]},
-          {"z", s.state.position_ned[2]}, {"roll", e[0]},
-          {"pitch", e[1]},                {"yaw", e[2]}};
+  return {{"x", s.state.position_ned[0]},
+          {"y", s.state.position_ned[1]},
+          {"z", s.state.position_ned[2]},
+          {"roll", e[0]},
+          {"pitch", e[1]},
+          {"yaw", e[2]}};
 }
 
 json velocity_json(const ControlSnapshot& s) {
@@ -31,7 +34,9 @@ json velocity_json(const ControlSnapshot& s) {
   return {{"u", v[0]}, {"v", v[1]}, {"w", v[2]}, {"p", w[0]}, {"q", w[1]}, {"r", w[2]}};
 }
 
-json array6(const std::array<double, 6>& a) { return json(a); }
+json array6(const std::array<double, 6>& a) {
+  return json(a);
+}
 
 }  // namespace
 

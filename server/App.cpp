@@ -28,7 +28,7 @@ struct App::Parts {
   explicit Parts(const ServerConfig& cfg)
       : layout(vehicle::allocation::vectored_6dof_layout()),
         backend(sim_config(cfg), clock, layout),
-        allocation(layout, sim_config(cfg).bus_voltage_v),
+        allocation(layout, {sim_config(cfg).bus_voltage_v}),
         loop(cfg.control, clock, backend, allocation),
         server(ioc, cfg, loop, clock) {}
 
@@ -50,7 +50,8 @@ App::~App() = default;
 int App::run() {
   auto& p = *parts_;
   if (const auto ec = p.backend.configure()) {
-    throw std::runtime_error("backend '" + p.backend.name() + "' failed to configure: " + ec.message());
+    throw std::runtime_error("backend '" + p.backend.name() +
+                             "' failed to configure: " + ec.message());
   }
   p.server.start();
   p.loop.start();
@@ -70,7 +71,8 @@ int App::run() {
   const std::string host = cfg_.listen == "0.0.0.0" ? "127.0.0.1" : cfg_.listen;
   std::cout << "scorpiond: " << p.backend.name() << " backend, control loop at "
             << cfg_.control.rate_hz << " Hz\n"
-            << "scorpiond: console at http://" << host << ":" << p.server.port() << "/" << std::endl;
+            << "scorpiond: console at http://" << host << ":" << p.server.port() << "/"
+            << std::endl;
   p.ioc.run();
   p.loop.stop();
   p.backend.shutdown();

@@ -24,7 +24,8 @@ CommandLine parse_command_line(const std::vector<std::string>& args, ServerConfi
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) throw std::runtime_error("option " + a + " needs a value (see --help)");
+      if (i + 1 >= args.size())
+        throw std::runtime_error("option " + a + " needs a value (see --help)");
       return args[++i];
     };
     if (a == "--help" || a == "-h") {

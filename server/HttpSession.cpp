@@ -41,7 +41,8 @@ void HttpSession::on_read(error_code ec, std::size_t) {
     auto res = json_response(
         dummy, too_large ? http::status::payload_too_large : http::status::bad_request,
         proto::rest_error({too_large ? "too_large" : "bad_request",
-                           too_large ? "the request is larger than 64 KiB" : "malformed HTTP request: " + ec.message(),
+                           too_large ? "the request is larger than 64 KiB"
+                                     : "malformed HTTP request: " + ec.message(),
                            ""})
             .dump());
     res.keep_alive(false);
@@ -55,8 +56,9 @@ void HttpSession::on_read(error_code ec, std::size_t) {
       server_.start_websocket(stream_.release_socket(), std::move(req));
       return;
     }
-    send(json_response(req, http::status::not_found,
-                       proto::rest_error({"not_found", "WebSocket is served at /ws only", ""}).dump()));
+    send(json_response(
+        req, http::status::not_found,
+        proto::rest_error({"not_found", "WebSocket is served at /ws only", ""}).dump()));
     return;
   }
   server_.handle_http(req, [self = shared_from_this()](Response res) {

@@ -63,10 +63,11 @@ std::optional<proto::FieldError> PilotLease::check_token(const std::string& toke
   }
   if (holder_) return taken();
   return proto::FieldError{"bad_token",
-                           token.empty() ? "this command needs the pilot lease: POST /api/v1/pilot, "
-                                           "then send 'Authorization: Bearer <token>'"
-                                         : "the token is not (or no longer) valid: the lease expired "
-                                           "or was released; take it again with POST /api/v1/pilot",
+                           token.empty()
+                               ? "this command needs the pilot lease: POST /api/v1/pilot, "
+                                 "then send 'Authorization: Bearer <token>'"
+                               : "the token is not (or no longer) valid: the lease expired "
+                                 "or was released; take it again with POST /api/v1/pilot",
                            "Authorization"};
 }
 

@@ -52,7 +52,8 @@ bool parse_body(const Request& req, json& out, proto::FieldError& err) {
     return false;
   }
   if (!out.is_object()) {
-    err = {"bad_type", "the request body must be a JSON object, got " + proto::json_type_name(out), ""};
+    err = {"bad_type", "the request body must be a JSON object, got " + proto::json_type_name(out),
+           ""};
     return false;
   }
   return true;
@@ -70,10 +71,10 @@ RestApi::RestApi(VehicleGateway& gateway, WsHub& hub, const ServerConfig& cfg)
 
 const std::vector<RestApi::Route>& RestApi::routes() {
   static const std::vector<Route> r = {
-      {"GET", "/api/v1/state"},      {"GET", "/api/v1/telemetry"},   {"GET", "/api/v1/alerts"},
-      {"GET", "/api/v1/config"},     {"GET", "/api/v1/openapi.json"}, {"POST", "/api/v1/pilot"},
-      {"DELETE", "/api/v1/pilot"},   {"POST", "/api/v1/arm"},        {"POST", "/api/v1/disarm"},
-      {"PUT", "/api/v1/mode"},       {"POST", "/api/v1/input"},
+      {"GET", "/api/v1/state"},    {"GET", "/api/v1/telemetry"},    {"GET", "/api/v1/alerts"},
+      {"GET", "/api/v1/config"},   {"GET", "/api/v1/openapi.json"}, {"POST", "/api/v1/pilot"},
+      {"DELETE", "/api/v1/pilot"}, {"POST", "/api/v1/arm"},         {"POST", "/api/v1/disarm"},
+      {"PUT", "/api/v1/mode"},     {"POST", "/api/v1/input"},
   };
   return r;
 }
@@ -94,13 +95,15 @@ void RestApi::handle(const Request& req, Respond respond) {
     }
   }
   if (!path_known) {
-    respond(error_response(req, http::status::not_found,
-                           {"not_found", "no such API path: " + path + " (see /api/v1/openapi.json)", ""}));
+    respond(error_response(
+        req, http::status::not_found,
+        {"not_found", "no such API path: " + path + " (see /api/v1/openapi.json)", ""}));
     return;
   }
   if (!method_known) {
-    auto res = error_response(req, http::status::method_not_allowed,
-                              {"method_not_allowed", method + " is not allowed on " + path + "; allowed: " + allow, ""});
+    auto res = error_response(
+        req, http::status::method_not_allowed,
+        {"method_not_allowed", method + " is not allowed on " + path + "; allowed: " + allow, ""});
     res.set(http::field::allow, allow);
     respond(std::move(res));
     return;
@@ -113,8 +116,9 @@ void RestApi::handle(const Request& req, Respond respond) {
 
   if (route == "GET /state" || route == "GET /telemetry") {
     if (!have_snap) {
-      respond(error_response(req, http::status::service_unavailable,
-                             {"not_ready", "no vehicle state yet; the control loop is starting", ""}));
+      respond(
+          error_response(req, http::status::service_unavailable,
+                         {"not_ready", "no vehicle state yet; the control loop is starting", ""}));
       return;
     }
     const json body = route == "GET /state" ? proto::state_json(snap, lease.info())
@@ -172,7 +176,8 @@ void RestApi::handle(const Request& req, Respond respond) {
   // Everything below commands the vehicle: the lease is needed.
   const std::string token = bearer_token(req);
   if (auto e = lease.check_token(token)) {
-    const auto status = e->code == "pilot_taken" ? http::status::conflict : http::status::unauthorized;
+    const auto status =
+        e->code == "pilot_taken" ? http::status::conflict : http::status::unauthorized;
     respond(error_response(req, status, *e));
     return;
   }

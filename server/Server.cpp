@@ -77,7 +77,8 @@ void Server::handle_http(const Request& req, RestApi::Respond respond) {
 void Server::start_websocket(tcp::socket socket, Request req) {
   error_code ec;
   const auto remote = socket.remote_endpoint(ec);
-  const std::string peer = ec ? "unknown" : remote.address().to_string() + ":" + std::to_string(remote.port());
+  const std::string peer =
+      ec ? "unknown" : remote.address().to_string() + ":" + std::to_string(remote.port());
   std::make_shared<WsSession>(std::move(socket), hub_, gateway_, cfg_, next_session_++, peer)
       ->run(std::move(req));
 }

@@ -34,30 +34,42 @@ std::function<std::string(const json&, ServerConfig&)> assign(T ServerConfig::*m
 const std::vector<Key>& keys() {
   using vehicle::control::control_mode_from_string;
   static const std::vector<Key> k = {
-      {"server", "listen", "string", 0, 0, "address to listen on (127.0.0.1 local only; 0.0.0.0 all interfaces)",
+      {"server", "listen", "string", 0, 0,
+       "address to listen on (127.0.0.1 local only; 0.0.0.0 all interfaces)",
        assign(&ServerConfig::listen), [](const ServerConfig& c) { return json(c.listen); }},
       {"server", "port", "integer", 0, 65535, "HTTP port; 0 picks a free port and prints it",
        assign(&ServerConfig::port), [](const ServerConfig& c) { return json(c.port); }},
-      {"server", "web_root", "string", 0, 0, "folder of the browser console; empty = the built-in one",
-       assign(&ServerConfig::web_root), [](const ServerConfig& c) { return json(c.web_root); }},
+      {"server", "web_root", "string", 0, 0,
+       "folder of the browser console; empty = the built-in one", assign(&ServerConfig::web_root),
+       [](const ServerConfig& c) { return json(c.web_root); }},
       {"server", "ws_idle_timeout_s", "number", 0.5, 60,
        "a WebSocket client that answers no ping for this long is disconnected",
        assign(&ServerConfig::ws_idle_timeout_s),
        [](const ServerConfig& c) { return json(c.ws_idle_timeout_s); }},
       {"server", "backend", "enum:sim", 0, 0, "vehicle backend: sim (the built-in simulator)",
        assign(&ServerConfig::backend), [](const ServerConfig& c) { return json(c.backend); }},
-      {"telemetry", "rate_hz", "number", 1, 50, "telemetry pushed to each WebSocket client, per second",
-       assign(&ServerConfig::telemetry_hz), [](const ServerConfig& c) { return json(c.telemetry_hz); }},
+      {"telemetry", "rate_hz", "number", 1, 50,
+       "telemetry pushed to each WebSocket client, per second", assign(&ServerConfig::telemetry_hz),
+       [](const ServerConfig& c) { return json(c.telemetry_hz); }},
       {"control", "rate_hz", "number", 50, 400, "control loop rate",
-       [](const json& v, ServerConfig& c) { c.control.rate_hz = v.get<double>(); return std::string(); },
+       [](const json& v, ServerConfig& c) {
+         c.control.rate_hz = v.get<double>();
+         return std::string();
+       },
        [](const ServerConfig& c) { return json(c.control.rate_hz); }},
       {"control", "input_timeout_s", "number", 0.1, 3.0,
        "pilot input older than this makes the vehicle neutral and raises an alert",
-       [](const json& v, ServerConfig& c) { c.control.input_timeout_s = v.get<double>(); return std::string(); },
+       [](const json& v, ServerConfig& c) {
+         c.control.input_timeout_s = v.get<double>();
+         return std::string();
+       },
        [](const ServerConfig& c) { return json(c.control.input_timeout_s); }},
       {"control", "failsafe_disarm_s", "number", 0, 60,
        "further stale-input time after which the vehicle disarms (0 = never)",
-       [](const json& v, ServerConfig& c) { c.control.failsafe_disarm_s = v.get<double>(); return std::string(); },
+       [](const json& v, ServerConfig& c) {
+         c.control.failsafe_disarm_s = v.get<double>();
+         return std::string();
+       },
        [](const ServerConfig& c) { return json(c.control.failsafe_disarm_s); }},
       {"control", "initial_mode", "enum:manual,stabilize,depth_hold", 0, 0, "mode at start-up",
        [](const json& v, ServerConfig& c) {
@@ -67,14 +79,24 @@ const std::vector<Key>& keys() {
          return std::string();
        },
        [](const ServerConfig& c) { return json(std::string(to_string(c.control.initial_mode))); }},
-      {"control", "initial_gain", "number", 0.25, 1.0, "stick gain at start-up (steps of 0.25 with the D-pad)",
-       [](const json& v, ServerConfig& c) { c.control.initial_gain = v.get<double>(); return std::string(); },
+      {"control", "initial_gain", "number", 0.25, 1.0,
+       "stick gain at start-up (steps of 0.25 with the D-pad)",
+       [](const json& v, ServerConfig& c) {
+         c.control.initial_gain = v.get<double>();
+         return std::string();
+       },
        [](const ServerConfig& c) { return json(c.control.initial_gain); }},
       {"control", "dead_zone", "number", 0, 0.5, "stick dead zone (fraction of full deflection)",
-       [](const json& v, ServerConfig& c) { c.control.mapping.dead_zone = v.get<double>(); return std::string(); },
+       [](const json& v, ServerConfig& c) {
+         c.control.mapping.dead_zone = v.get<double>();
+         return std::string();
+       },
        [](const ServerConfig& c) { return json(c.control.mapping.dead_zone); }},
       {"control", "expo", "number", 0, 1, "stick expo: 0 linear, 1 cubic",
-       [](const json& v, ServerConfig& c) { c.control.mapping.expo = v.get<double>(); return std::string(); },
+       [](const json& v, ServerConfig& c) {
+         c.control.mapping.expo = v.get<double>();
+         return std::string();
+       },
        [](const ServerConfig& c) { return json(c.control.mapping.expo); }},
       {"sim", "seed", "integer", 0, 9.007199254740991e15, "simulator random seed (sensor noise)",
        assign(&ServerConfig::sim_seed), [](const ServerConfig& c) { return json(c.sim_seed); }},
@@ -173,7 +195,8 @@ std::string config_reference() {
   for (const auto& k : keys()) {
     o << "  " << k.section << "." << k.name << " (" << k.type;
     const std::string type = k.type;
-    if (type == "number" || type == "integer" || type == "vec3") o << ", " << k.min << " to " << k.max;
+    if (type == "number" || type == "integer" || type == "vec3")
+      o << ", " << k.min << " to " << k.max;
     o << ", default " << k.get(defaults).dump() << ")\n      " << k.description << "\n";
   }
   return o.str();

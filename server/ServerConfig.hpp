@@ -14,12 +14,13 @@ namespace scorpion::server {
 // table validates the file and prints `scorpiond --help-config`.
 struct ServerConfig {
   std::string listen = "127.0.0.1";
-  int port = 8080;  // 0 = any free port (printed at start)
+  int port = 8080;       // 0 = any free port (printed at start)
   std::string web_root;  // empty = the console built into this checkout / package
   std::string backend = "sim";
-  double telemetry_hz = 20;  // 1-50
+  double telemetry_hz = 20;        // 1-50
   double ws_idle_timeout_s = 1.5;  // a WebSocket silent this long (pings unanswered) is closed
-  std::size_t ws_backlog_messages = 256;  // reliable messages queued for one client before it is cut
+  std::size_t ws_backlog_messages =
+      256;  // reliable messages queued for one client before it is cut
   std::size_t ws_backlog_bytes = 1 << 20;
   // Simulator
   std::uint64_t sim_seed = 1;

@@ -30,9 +30,13 @@ void WsHub::stop() {
   timer_.cancel();
 }
 
-void WsHub::join(const std::shared_ptr<WsSession>& s) { sessions_[s->id()] = s; }
+void WsHub::join(const std::shared_ptr<WsSession>& s) {
+  sessions_[s->id()] = s;
+}
 
-void WsHub::leave(std::uint64_t id) { sessions_.erase(id); }
+void WsHub::leave(std::uint64_t id) {
+  sessions_.erase(id);
+}
 
 void WsHub::broadcast(const nlohmann::json& msg) {
   // Serialised once, shared by every session.
@@ -50,7 +54,9 @@ nlohmann::json WsHub::state_message() const {
                               clock.now_mono_ns(), clock.now_utc_us());
 }
 
-void WsHub::broadcast_state() { broadcast(state_message()); }
+void WsHub::broadcast_state() {
+  broadcast(state_message());
+}
 
 void WsHub::tick() {
   if (stopped_) return;

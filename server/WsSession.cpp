@@ -32,9 +32,8 @@ void WsSession::run(Request req) {
   t.keep_alive_pings = true;
   ws_.set_option(t);
   ws_.read_message_max(64 * 1024);
-  ws_.set_option(websocket::stream_base::decorator([](websocket::response_type& res) {
-    res.set(http::field::server, "scorpiond");
-  }));
+  ws_.set_option(websocket::stream_base::decorator(
+      [](websocket::response_type& res) { res.set(http::field::server, "scorpiond"); }));
   ws_.async_accept(req, beast::bind_front_handler(&WsSession::on_accept, shared_from_this()));
 }
 
@@ -63,9 +62,13 @@ void WsSession::on_read(error_code ec, std::size_t) {
   if (!closing_) do_read();
 }
 
-bool WsSession::is_pilot() const { return gateway_.lease().held_by_session(id_); }
+bool WsSession::is_pilot() const {
+  return gateway_.lease().held_by_session(id_);
+}
 
-void WsSession::reply(const json& j) { queue_reliable(std::make_shared<const std::string>(j.dump())); }
+void WsSession::reply(const json& j) {
+  queue_reliable(std::make_shared<const std::string>(j.dump()));
+}
 
 void WsSession::reply_error(const proto::FieldError& e, std::int64_t id) {
   reply(proto::ws_error(e, id));
@@ -126,17 +129,22 @@ void WsSession::handle_text(std::string_view text) {
     return;
   }
   if (!greeted_) {
-    reply_error({"missing_field", "send a hello first: {\"type\":\"hello\",\"protocol\":\"1.0\",\"role\":\"observer\"}", "type"}, id);
+    reply_error(
+        {"missing_field",
+         "send a hello first: {\"type\":\"hello\",\"protocol\":\"1.0\",\"role\":\"observer\"}",
+         "type"},
+        id);
     return;
   }
   if (!is_pilot()) {
     const auto holder = gateway_.lease().info();
-    reply_error({"not_pilot",
-                 "this session is an observer and cannot command the vehicle" +
-                     (holder.held ? "; the pilot is '" + holder.name + "'" : std::string(
-                                        "; send a hello with role 'pilot' to take the lease")),
-                 "type"},
-                id);
+    reply_error(
+        {"not_pilot",
+         "this session is an observer and cannot command the vehicle" +
+             (holder.held ? "; the pilot is '" + holder.name + "'"
+                          : std::string("; send a hello with role 'pilot' to take the lease")),
+         "type"},
+        id);
     return;
   }
   if (auto* in = std::get_if<proto::InputMsg>(&msg)) {
@@ -157,15 +165,17 @@ void WsSession::handle_text(std::string_view text) {
   } else if (std::holds_alternative<proto::ReleasePilotMsg>(msg)) {
     role_ = proto::Role::kObserver;
     if (gateway_.lease().release_ws(id_)) gateway_.pilot_lost();
-    json ack = {{"type", "ack"}, {"command", "release_pilot"}, {"message", "you are an observer now"}};
+    json ack = {
+        {"type", "ack"}, {"command", "release_pilot"}, {"message", "you are an observer now"}};
     if (id != 0) ack["id"] = id;
     reply(ack);
   }
 }
 
 void WsSession::send_reliable(std::shared_ptr<const std::string> msg) {
-  net::post(ws_.get_executor(),
-            [self = shared_from_this(), msg = std::move(msg)]() mutable { self->queue_reliable(std::move(msg)); });
+  net::post(ws_.get_executor(), [self = shared_from_this(), msg = std::move(msg)]() mutable {
+    self->queue_reliable(std::move(msg));
+  });
 }
 
 void WsSession::send_telemetry(std::shared_ptr<const std::string> msg) {
@@ -207,9 +217,8 @@ void WsSession::do_write() {
   }
   writing_ = true;
   ws_.text(true);
-  ws_.async_write(net::buffer(*next), [self = shared_from_this(), next](error_code ec, std::size_t n) {
-    self->on_write(ec, n);
-  });
+  ws_.async_write(net::buffer(*next), [self = shared_from_this(), next](
+                                          error_code ec, std::size_t n) { self->on_write(ec, n); });
 }
 
 void WsSession::on_write(error_code ec, std::size_t) {

@@ -14,3 +14,8 @@ add_subdirectory(unit)
 add_subdirectory(integration)
 add_subdirectory(browser)
 add_subdirectory(bench)
+
+# Standing checks on the source tree itself.
+add_test(NAME checks.clang_format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/checks/clang-format.sh
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(checks.clang_format PROPERTIES LABELS check)

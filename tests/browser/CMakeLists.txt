@@ -1,1 +1,23 @@
-# browser tests
+# Browser tests: node:test + playwright-core driving Debian's Chromium against the real scorpiond.
+# They need node, /usr/bin/chromium and tests/node_modules (npm ci in tests/); when one is
+# missing the test fails and says which, rather than quietly not running.
+find_program(SCORPION_NODE node)
+if(NOT SCORPION_NODE)
+  message(WARNING "node not found: the console tests are not registered (apt-get install nodejs)")
+  return()
+endif()
+
+# The console's DOM-free logic needs only node.
+add_test(NAME browser.console_units
+         COMMAND ${SCORPION_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/console-units.test.mjs)
+set_tests_properties(browser.console_units PROPERTIES LABELS "browser;unit" TIMEOUT 60)
+
+if(SCORPION_BROWSER_TESTS)
+  add_test(NAME browser.console
+           COMMAND ${SCORPION_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/console.test.mjs)
+  set_tests_properties(browser.console PROPERTIES
+    LABELS browser
+    TIMEOUT 180
+    RESOURCE_LOCK chromium
+    ENVIRONMENT "SCORPIOND=$<TARGET_FILE:scorpiond>;SCORPION_ARTIFACTS=${CMAKE_BINARY_DIR}/artifacts")
+endif()

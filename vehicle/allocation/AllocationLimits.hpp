@@ -26,9 +26,9 @@ struct AllocationLimits {
   // True when the sizes agree, every bound is finite with lower <= upper and the budget >= 0.
   [[nodiscard]] bool valid() const;
 
-  // These limits narrowed to within rate * dt of the previous command f_prev (use the
-  // delivered AllocationResult::thrust_n). Where the window misses the bounds, the bounds win:
-  // a thruster that was just disabled goes to 0 at once.
+  // These limits narrowed to within rate * dt of the previous command f_prev (the last
+  // AllocationResult::command_n). Where the window misses the bounds, the bounds win: a
+  // thruster that was just disabled goes to 0 at once.
   [[nodiscard]] AllocationLimits slewed(const ThrustVector& f_prev, double rate_n_per_s,
                                         double dt_s) const;
   // Thruster i must stay off.

@@ -29,6 +29,10 @@ struct AllocationResult {
   int thruster_count = 0;
   // The allocator's answer within the limits, before the current budget and the ESC.
   ThrustVector solution_n;
+  // solution_n after the current budget: what the ESCs are asked for. Feed it back as the
+  // next cycle's slew reference (the delivered thrust would pin a stopped thruster at 0 when
+  // the slew step is smaller than the dead-band start thrust).
+  ThrustVector command_n;
   // What the thrusters deliver: after the current budget, the dead-band start/stop
   // hysteresis and PWM quantisation (hull force along each axis, N).
   ThrustVector thrust_n;

@@ -13,7 +13,7 @@ namespace scorpion::vehicle::allocation {
 // What every allocator is built from, for one layout at one thruster supply voltage:
 //   auto s = AllocationSetup::make(vectored_6dof_layout(), 12.0, 120.0);
 //   BvlsAllocator alloc(s.b, s.mapper, s.limits);
-// then each cycle alloc.allocate(tau, s.limits.slewed(last.thrust_n, rate, dt)).
+// then each cycle alloc.allocate(tau, s.limits.slewed(last.command_n, rate, dt)).
 struct AllocationSetup {
   ThrusterLayout layout;
   T200Table table;

@@ -8,8 +8,11 @@ namespace scorpion::vehicle::allocation {
 
 namespace {
 
-// Bisection steps on the current-budget scale: 2^-24 of full thrust is far below one PWM step.
-constexpr int kBudgetBisections = 24;
+// The current-budget search stops this close below the budget, when the scale is known to
+// 1e-5 (0.4 mN of a 36 N thrust, far below one PWM step), or after this many steps.
+constexpr double kBudgetToleranceA = 1e-3;
+constexpr double kBudgetScaleResolution = 1e-5;
+constexpr int kBudgetSteps = 40;
 
 double angle_between(const Wrench& a, const Wrench& b) {
   const double na = a.norm();
@@ -56,8 +59,38 @@ void Allocator::set_weights(const Wrench& w) {
 
 double Allocator::running_current(const ThrustVector& f) const {
   double total = 0.0;
-  for (int i = 0; i < size(); ++i) total += mapper_.map_running(i, f(i)).current_a;
+  for (int i = 0; i < size(); ++i) total += mapper_.running_current_a(i, f(i));
   return total;
+}
+
+double Allocator::budget_scale(const ThrustVector& f, double budget_a, double over_at_one) const {
+  // Illinois regula falsi on h(s) = current(s f) - budget, keeping h(s_ok) <= 0 < h(s_over):
+  // the current at s_ok is always within the budget. Scaling toward zero stays within the
+  // hard bounds (they contain 0) and keeps the wrench's direction.
+  double s_ok = 0.0;
+  double h_ok = running_current(0.0 * f) - budget_a;
+  if (h_ok > 0.0) return 0.0;  // even neutral draws too much: stop everything
+  double s_over = 1.0;
+  double h_over = over_at_one;
+  int side = 0;
+  for (int k = 0; k < kBudgetSteps && s_over - s_ok > kBudgetScaleResolution; ++k) {
+    double s = (s_ok * h_over - s_over * h_ok) / (h_over - h_ok);
+    if (!(s > s_ok && s < s_over)) s = 0.5 * (s_ok + s_over);
+    const double h = running_current(s * f) - budget_a;
+    if (h > 0.0) {
+      s_over = s;
+      h_over = h;
+      if (side == 1) h_ok *= 0.5;
+      side = 1;
+    } else {
+      s_ok = s;
+      h_ok = h;
+      if (h >= -kBudgetToleranceA) break;
+      if (side == -1) h_over *= 0.5;
+      side = -1;
+    }
+  }
+  return s_ok;
 }
 
 AllocationResult Allocator::allocate(const Wrench& tau_desired, const AllocationLimits& limits) {
@@ -66,6 +99,7 @@ AllocationResult Allocator::allocate(const Wrench& tau_desired, const Allocation
   r.thruster_count = n;
   r.tau_desired = tau_desired;
   r.solution_n.setZero(n);
+  r.command_n.setZero(n);
   r.thrust_n.setZero(n);
   r.pwm_us.setZero(n);
   r.current_a.setZero(n);
@@ -90,21 +124,16 @@ AllocationResult Allocator::allocate(const Wrench& tau_desired, const Allocation
   }
 
   ThrustVector f = r.solution_n;
-  if (usable && std::isfinite(limits.current_budget_a) &&
-      running_current(f) > limits.current_budget_a) {
-    // Scaling toward zero keeps within the hard bounds (they contain 0) and keeps the
-    // wrench's direction; invariant: the current at s_ok is within the budget.
-    double s_ok = 0.0;
-    double s_over = 1.0;
-    for (int k = 0; k < kBudgetBisections; ++k) {
-      const double s = 0.5 * (s_ok + s_over);
-      (running_current(s * r.solution_n) > limits.current_budget_a ? s_over : s_ok) = s;
+  if (usable && std::isfinite(limits.current_budget_a)) {
+    const double over = running_current(f) - limits.current_budget_a;
+    if (over > 0.0) {
+      r.current_scale = budget_scale(r.solution_n, limits.current_budget_a, over);
+      r.current_limited = true;
+      f = r.current_scale * r.solution_n;
     }
-    f = s_ok * r.solution_n;
-    r.current_scale = s_ok;
-    r.current_limited = true;
   }
 
+  r.command_n = f;
   for (int i = 0; i < n; ++i) {
     const PwmMapper::Output out = mapper_.map(i, f(i));
     r.pwm_us(i) = out.pwm_us;

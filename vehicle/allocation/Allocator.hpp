@@ -21,9 +21,8 @@ class Allocator {
   Allocator& operator=(const Allocator&) = delete;
 
   // One control cycle. The current budget, when exceeded, scales the solution down
-  // uniformly (bisection on the scale; the achieved wrench keeps its direction, and the
-  // budget overrides the slew window's lower side). Then each thruster goes through
-  // PwmMapper.
+  // uniformly to just within it (the achieved wrench keeps its direction; the budget
+  // overrides the slew window's lower side). Then each thruster goes through PwmMapper.
   AllocationResult allocate(const Wrench& tau_desired, const AllocationLimits& limits);
 
   // Forget the warm start and every thruster's running state.
@@ -49,6 +48,10 @@ class Allocator {
 
  private:
   [[nodiscard]] double running_current(const ThrustVector& f) const;
+  // The largest scale s in [0, 1] found with current(s f) <= budget_a (over_at_one: the
+  // excess at s = 1).
+  [[nodiscard]] double budget_scale(const ThrustVector& f, double budget_a,
+                                    double over_at_one) const;
 
   Effectiveness b_;
   Wrench w_;

@@ -47,12 +47,20 @@ double PwmMapper::start_thrust_n(int i, double thrust_n) const {
   return table_thrust >= 0.0 ? start_forward_n_ : start_reverse_n_;
 }
 
-PwmMapper::Output PwmMapper::map_running(int i, double thrust_n) const {
-  const double table_thrust = reversed(i) ? -thrust_n : thrust_n;
-  double pwm = table_.pwm_for_thrust(table_thrust);
+double PwmMapper::command_pwm(int i, double thrust_n) const {
+  double pwm = table_.pwm_for_thrust(reversed(i) ? -thrust_n : thrust_n);
   if (config_.quantum_us > 0.0) {
     pwm = kNeutralUs + config_.quantum_us * std::round((pwm - kNeutralUs) / config_.quantum_us);
   }
+  return pwm;
+}
+
+double PwmMapper::running_current_a(int i, double thrust_n) const {
+  return table_.current_at_pwm(command_pwm(i, thrust_n));
+}
+
+PwmMapper::Output PwmMapper::map_running(int i, double thrust_n) const {
+  const double pwm = command_pwm(i, thrust_n);
   const double delivered = table_.thrust_at_pwm(pwm);
   return {pwm, reversed(i) ? -delivered : delivered, table_.current_at_pwm(pwm)};
 }

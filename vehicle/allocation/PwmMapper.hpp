@@ -43,10 +43,14 @@ class PwmMapper {
   Output map(int i, double thrust_n);
   // The command a running thruster gets (no start/stop decision); map never draws more current.
   [[nodiscard]] Output map_running(int i, double thrust_n) const;
+  // map_running(i, thrust_n).current_a without the rest.
+  [[nodiscard]] double running_current_a(int i, double thrust_n) const;
   // Every thruster stopped.
   void reset() { running_.fill(false); }
 
  private:
+  [[nodiscard]] double command_pwm(int i, double thrust_n) const;
+
   T200Table table_;
   PwmMapperConfig config_;
   int count_ = 0;

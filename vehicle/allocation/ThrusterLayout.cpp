@@ -9,20 +9,22 @@ void ThrusterLayout::validate() const {
   if (thrusters.empty()) throw std::invalid_argument("thrusters: the layout has no thruster");
   if (size() > core::kMaxThrusters) {
     throw std::invalid_argument("thrusters: " + std::to_string(size()) +
-                                " thrusters given, at most " +
-                                std::to_string(core::kMaxThrusters) + " are supported");
+                                " thrusters given, at most " + std::to_string(core::kMaxThrusters) +
+                                " are supported");
   }
   for (int i = 0; i < size(); ++i) {
     const auto& t = thrusters[static_cast<std::size_t>(i)];
     const double n = std::hypot(t.axis[0], t.axis[1], t.axis[2]);
     if (!(std::abs(n - 1.0) < 1e-6)) {
-      throw std::invalid_argument("thrusters[" + std::to_string(i) + "].axis: must be a unit vector (its length is " +
+      throw std::invalid_argument("thrusters[" + std::to_string(i) +
+                                  "].axis: must be a unit vector (its length is " +
                                   std::to_string(n) + ")");
     }
     for (double p : t.position_m) {
       if (!std::isfinite(p) || std::abs(p) > 5.0) {
-        throw std::invalid_argument("thrusters[" + std::to_string(i) +
-                                    "].position_m: each coordinate must be finite and within +-5 m");
+        throw std::invalid_argument(
+            "thrusters[" + std::to_string(i) +
+            "].position_m: each coordinate must be finite and within +-5 m");
       }
     }
   }

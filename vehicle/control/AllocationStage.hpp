@@ -1,34 +1,42 @@
 #pragma once
 
-#include "vehicle/allocation/EffectivenessMatrix.hpp"
-#include "vehicle/allocation/T200Table.hpp"
-#include "vehicle/allocation/ThrusterLayout.hpp"
+#include <memory>
+
+#include "vehicle/allocation/AllocationResult.hpp"
+#include "vehicle/allocation/AllocationSetup.hpp"
+#include "vehicle/allocation/BvlsAllocator.hpp"
 
 namespace scorpion::vehicle::control {
 
-// The control loop's view of allocation: the thrusters' limits at the bus voltage, the
-// capacity of each axis, and one solve per cycle (wrench demand -> thrusts + achieved wrench).
+// The control loop's view of allocation: the constrained (BVLS) allocator at the bus
+// voltage with the current budget and the slew limit, and the capacity of each axis.
 class AllocationStage {
  public:
+  struct Config {
+    double bus_voltage_v = 12.0;
+    double current_budget_a = 120.0;  // four 48->12 V 30 A converters (REFERENCE.md)
+    double slew_n_per_s = 300.0;      // about full thrust in 0.15 s, the T200's own lag
+  };
   struct Output {
     allocation::ThrustVector thrust_n;
     allocation::Wrench achieved = allocation::Wrench::Zero();
   };
 
-  AllocationStage(const allocation::ThrusterLayout& layout, double bus_voltage_v);
+  AllocationStage(const allocation::ThrusterLayout& layout, const Config& cfg);
 
   void solve(const allocation::Wrench& demand, double dt, Output& out);
-  // The largest pure force/torque on each axis that every thruster can deliver.
+  // Thrusters went neutral outside the allocator: the slew window starts from zero again.
+  void neutral();
   [[nodiscard]] const allocation::Wrench& axis_capacity() const { return capacity_; }
-  [[nodiscard]] double upper_limit(int i) const { return hi_[i]; }
-  [[nodiscard]] double lower_limit(int i) const { return lo_[i]; }
-  [[nodiscard]] const allocation::Effectiveness& effectiveness() const { return b_; }
+  [[nodiscard]] double upper_limit(int i) const { return setup_.limits.upper[i]; }
+  [[nodiscard]] const allocation::AllocationResult& last() const { return last_; }
 
  private:
-  allocation::Effectiveness b_;
-  allocation::ThrustVector lo_, hi_;
-  allocation::Wrench capacity_ = allocation::Wrench::Zero();
-  Eigen::Matrix<double, Eigen::Dynamic, 6, Eigen::ColMajor, core::kMaxThrusters, 6> pinv_;
+  Config cfg_;
+  allocation::AllocationSetup setup_;
+  allocation::BvlsAllocator allocator_;
+  allocation::Wrench capacity_;
+  allocation::AllocationResult last_;
 };
 
 }  // namespace scorpion::vehicle::control

@@ -10,7 +10,7 @@ namespace scorpion::vehicle::control {
 // A request from the network side, applied by the control loop at the start of a cycle.
 struct ControlCommand {
   enum class Kind {
-    kInput,         // a pilot snapshot
+    kInput,  // a pilot snapshot
     kArm,
     kDisarm,
     kSetMode,

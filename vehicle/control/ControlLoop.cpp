@@ -18,7 +18,9 @@ ControlLoop::ControlLoop(const ControlLoopConfig& cfg, core::Clock& clock,
       mode_(cfg.initial_mode),
       gain_(cfg.initial_gain) {}
 
-ControlLoop::~ControlLoop() { stop(); }
+ControlLoop::~ControlLoop() {
+  stop();
+}
 
 void ControlLoop::start() {
   if (running_.exchange(true)) return;
@@ -48,8 +50,7 @@ void ControlLoop::run() {
 }
 
 void ControlLoop::emit(ControlEvent::Kind kind, std::uint64_t id, bool ok,
-                       safety::AlertSeverity sev, std::string_view code,
-                       std::string_view message) {
+                       safety::AlertSeverity sev, std::string_view code, std::string_view message) {
   ControlEvent e;
   e.kind = kind;
   e.t_mono_ns = clock_.now_mono_ns();
@@ -94,7 +95,7 @@ void ControlLoop::arm(std::uint64_t id, std::int64_t now) {
     return;
   }
   armed_ = true;
-  modes_.capture(last_state_);
+  modes_.capture(last_state_, mode_);
   if (watchdog_.stale(now)) input_ = PilotInput{};  // no live input: start from centred sticks
   emit(K::kStateChanged, 0, true, safety::AlertSeverity::kInfo, "armed", "armed");
   emit(K::kCommandResult, id, true, safety::AlertSeverity::kInfo, "ok", "armed");
@@ -115,7 +116,7 @@ void ControlLoop::set_mode(ControlMode m, std::uint64_t id) {
   if (m != mode_) {
     mode_ = m;
     // Holds start from where the vehicle is, so the switch does not kick.
-    if (have_state_) modes_.capture(last_state_);
+    if (have_state_) modes_.capture(last_state_, mode_);
     emit(K::kStateChanged, 0, true, safety::AlertSeverity::kInfo, "mode", to_string(m));
   }
   emit(K::kCommandResult, id, true, safety::AlertSeverity::kInfo, "ok", to_string(m));
@@ -129,7 +130,7 @@ void ControlLoop::apply_input(const PilotInput& in) {
   const bool was_stale = watchdog_.stale(in.t_rx_mono_ns);
   input_ = in;
   watchdog_.fed(in.t_rx_mono_ns);
-  if (was_stale && armed_ && have_state_) modes_.capture(last_state_);
+  if (was_stale && armed_ && have_state_) modes_.capture(last_state_, mode_);
   for (int i = 0; i < n; ++i) {
     switch (actions[static_cast<std::size_t>(i)]) {
       case ButtonAction::kArm:
@@ -179,7 +180,8 @@ void ControlLoop::apply(const ControlCommand& cmd, std::int64_t now) {
       go_neutral_and_clear();
       watchdog_.forget();
       watchdog_.restart(now - static_cast<std::int64_t>(cfg_.input_timeout_s * 1e9) - 1);
-      if (cmd.id != 0) emit(K::kCommandResult, cmd.id, true, safety::AlertSeverity::kInfo, "ok", "pilot changed");
+      if (cmd.id != 0)
+        emit(K::kCommandResult, cmd.id, true, safety::AlertSeverity::kInfo, "ok", "pilot changed");
       break;
     case ControlCommand::Kind::kPilotLost:
       go_neutral_and_clear();
@@ -197,9 +199,9 @@ void ControlLoop::apply(const ControlCommand& cmd, std::int64_t now) {
 void ControlLoop::step() {
   using K = ControlEvent::Kind;
   const std::int64_t now = clock_.now_mono_ns();
-  const double dt =
-      last_step_ns_ == 0 ? 1.0 / cfg_.rate_hz
-                         : std::clamp(static_cast<double>(now - last_step_ns_) * 1e-9, 0.0, 0.05);
+  const double dt = last_step_ns_ == 0
+                        ? 1.0 / cfg_.rate_hz
+                        : std::clamp(static_cast<double>(now - last_step_ns_) * 1e-9, 0.0, 0.05);
   last_step_ns_ = now;
   ++cycle_;
 
@@ -218,7 +220,8 @@ void ControlLoop::step() {
            "no valid pilot input for more than the input timeout: thrusters neutral, holds "
            "cleared");
     }
-    emit(K::kStateChanged, 0, true, safety::AlertSeverity::kInfo, "input", stale ? "stale" : "live");
+    emit(K::kStateChanged, 0, true, safety::AlertSeverity::kInfo, "input",
+         stale ? "stale" : "live");
   }
   if (armed_ && stale && watchdog_.disarm_due(now)) {
     disarm(0, "disarmed by the pilot-input failsafe");
@@ -241,6 +244,7 @@ void ControlLoop::step() {
       cmd.thrust_n[static_cast<std::size_t>(i)] = result_.thrust_n[i];
     }
   } else {
+    allocator_.neutral();
     result_.achieved.setZero();
     result_.thrust_n.setZero();
   }
@@ -265,7 +269,8 @@ void ControlLoop::step() {
   }
   snap_.thruster_count = cmd.thruster_count;
   for (int i = 0; i < cmd.thruster_count && i < core::kMaxThrusters; ++i) {
-    snap_.thrust_cmd_n[static_cast<std::size_t>(i)] = cmd.neutral ? 0.0 : cmd.thrust_n[static_cast<std::size_t>(i)];
+    snap_.thrust_cmd_n[static_cast<std::size_t>(i)] =
+        cmd.neutral ? 0.0 : cmd.thrust_n[static_cast<std::size_t>(i)];
     snap_.thrust_max_n[static_cast<std::size_t>(i)] = allocator_.upper_limit(i);
   }
   const auto& sp = modes_.setpoints();

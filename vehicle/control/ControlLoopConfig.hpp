@@ -7,11 +7,11 @@
 namespace scorpion::vehicle::control {
 
 struct ControlLoopConfig {
-  double rate_hz = 200;             // 50-400
-  double input_timeout_s = 0.5;     // stale pilot input -> neutral
-  double failsafe_disarm_s = 3.0;   // further stale time before disarming (0 = never)
+  double rate_hz = 200;            // 50-400
+  double input_timeout_s = 0.5;    // stale pilot input -> neutral
+  double failsafe_disarm_s = 3.0;  // further stale time before disarming (0 = never)
   ControlMode initial_mode = ControlMode::kStabilize;
-  double initial_gain = 0.5;        // 0.25-1.0 in steps of 0.25
+  double initial_gain = 0.5;  // 0.25-1.0 in steps of 0.25
   InputMappingConfig mapping{};
   ModeGains gains{};
 };

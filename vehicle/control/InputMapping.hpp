@@ -34,7 +34,16 @@ struct StickDemand {
   double yaw = 0;
 };
 
-enum class ButtonAction { kNone, kArm, kDisarm, kManual, kStabilize, kDepthHold, kGainUp, kGainDown };
+enum class ButtonAction {
+  kNone,
+  kArm,
+  kDisarm,
+  kManual,
+  kStabilize,
+  kDepthHold,
+  kGainUp,
+  kGainDown
+};
 
 class InputMapping {
  public:

@@ -21,12 +21,12 @@ void ModeController::reset_gains() {
   yaw_rate_.set_gains(g_.yaw_rate);
 }
 
-void ModeController::capture(const core::VehicleState& s) {
+void ModeController::capture(const core::VehicleState& s, ControlMode mode) {
   const auto e = core::euler_zyx_from_quaternion(s.attitude_wxyz);
   sp_.depth_m = s.depth_m;
-  sp_.depth_held = true;
+  sp_.depth_held = mode == ControlMode::kDepthHold;
   sp_.heading_rad = e[2];
-  sp_.heading_held = true;
+  sp_.heading_held = mode != ControlMode::kManual;
   depth_.reset();
   roll_.reset();
   pitch_.reset();
@@ -89,11 +89,11 @@ allocation::Wrench ModeController::compute(ControlMode mode, const StickDemand& 
   // Depth hold: the heave stick moves the setpoint, kept near the vehicle so it cannot run away.
   depth_active_ = true;
   const Eigen::Quaterniond att = quat(s);
-  const Eigen::Vector3d v_ned = att * Eigen::Vector3d(s.velocity_body[0], s.velocity_body[1],
-                                                      s.velocity_body[2]);
+  const Eigen::Vector3d v_ned =
+      att * Eigen::Vector3d(s.velocity_body[0], s.velocity_body[1], s.velocity_body[2]);
   if (d.heave != 0.0) {
-    sp_.depth_m = std::clamp(sp_.depth_m + gain * d.heave * g_.max_depth_rate * dt,
-                             s.depth_m - 0.5, s.depth_m + 0.5);
+    sp_.depth_m = std::clamp(sp_.depth_m + gain * d.heave * g_.max_depth_rate * dt, s.depth_m - 0.5,
+                             s.depth_m + 0.5);
     sp_.depth_held = false;
   } else if (!sp_.depth_held && std::abs(v_ned.z()) < g_.depth_capture_speed) {
     sp_.depth_m = s.depth_m;

@@ -9,13 +9,13 @@
 namespace scorpion::vehicle::control {
 
 struct ModeGains {
-  PidGains depth{150.0, 30.0, 90.0, 40.0, 0.0, 2.0};      // N per m, N per m s, N per m/s
-  PidGains roll{14.0, 1.0, 3.0, 2.0, 0.0, 2.0};           // N m per rad
+  PidGains depth{150.0, 30.0, 90.0, 40.0, 0.0, 2.0};  // N per m, N per m s, N per m/s
+  PidGains roll{14.0, 1.0, 3.0, 2.0, 0.0, 2.0};       // N m per rad
   PidGains pitch{14.0, 1.0, 3.0, 2.0, 0.0, 2.0};
-  PidGains yaw_rate{8.0, 2.0, 0.0, 3.0, 0.0, 2.0};        // N m per rad/s
-  double heading_kp = 1.5;          // rad/s of yaw rate per rad of heading error
-  double max_yaw_rate = 1.0;        // rad/s at full stick
-  double max_depth_rate = 0.5;      // m/s at full stick (depth hold)
+  PidGains yaw_rate{8.0, 2.0, 0.0, 3.0, 0.0, 2.0};  // N m per rad/s
+  double heading_kp = 1.5;                          // rad/s of yaw rate per rad of heading error
+  double max_yaw_rate = 1.0;                        // rad/s at full stick
+  double max_depth_rate = 0.5;                      // m/s at full stick (depth hold)
   double depth_capture_speed = 0.05;  // m/s: depth is captured once the vehicle is this slow
 };
 
@@ -39,8 +39,8 @@ class ModeController {
     g_ = g;
     reset_gains();
   }
-  // Starts every hold from the measured state (on arming and on a mode change).
-  void capture(const core::VehicleState& s);
+  // Starts the mode's holds from the measured state (on arming and on a mode change).
+  void capture(const core::VehicleState& s, ControlMode mode);
   void clear();
 
   allocation::Wrench compute(ControlMode mode, const StickDemand& d, double gain,

@@ -7,7 +7,8 @@ namespace scorpion::vehicle::control {
 
 double Pid::update(double error, double measured_rate, double dt, double feed_forward) {
   integral_ += g_.ki * error * dt;
-  if (g_.integral_limit > 0) integral_ = std::clamp(integral_, -g_.integral_limit, g_.integral_limit);
+  if (g_.integral_limit > 0)
+    integral_ = std::clamp(integral_, -g_.integral_limit, g_.integral_limit);
   double out = g_.kp * error + integral_ - g_.kd * measured_rate + feed_forward;
   if (g_.output_limit > 0) out = std::clamp(out, -g_.output_limit, g_.output_limit);
   if (!std::isfinite(out)) {
@@ -21,7 +22,8 @@ double Pid::update(double error, double measured_rate, double dt, double feed_fo
 void Pid::back_calculate(double achieved_output, double dt) {
   if (g_.back_calc <= 0) return;
   integral_ += g_.back_calc * (achieved_output - last_output_) * dt;
-  if (g_.integral_limit > 0) integral_ = std::clamp(integral_, -g_.integral_limit, g_.integral_limit);
+  if (g_.integral_limit > 0)
+    integral_ = std::clamp(integral_, -g_.integral_limit, g_.integral_limit);
 }
 
 }  // namespace scorpion::vehicle::control

@@ -8,7 +8,7 @@ struct PidGains {
   double kd = 0;
   double integral_limit = 0;  // |ki * integral| never exceeds this (in output units)
   double output_limit = 0;    // 0 = unlimited
-  double back_calc = 0;       // anti-windup gain (1/s): bleeds the integrator by what was not achieved
+  double back_calc = 0;  // anti-windup gain (1/s): bleeds the integrator by what was not achieved
 };
 
 // PID with derivative on measurement (no kick on setpoint steps) and back-calculation

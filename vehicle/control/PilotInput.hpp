@@ -18,7 +18,9 @@ struct PilotInput {
   std::array<double, kMaxAxes> axes{};
   std::array<double, kMaxButtons> buttons{};
 
-  [[nodiscard]] double axis(int i) const { return i < axis_count ? axes[static_cast<std::size_t>(i)] : 0.0; }
+  [[nodiscard]] double axis(int i) const {
+    return i < axis_count ? axes[static_cast<std::size_t>(i)] : 0.0;
+  }
   [[nodiscard]] bool pressed(int i) const {
     return i < button_count && buttons[static_cast<std::size_t>(i)] > 0.5;
   }

@@ -41,13 +41,12 @@ class LatestValue {
     }
   }
 
-  [[nodiscard]] std::uint64_t version() const {
-    return seq_.load(std::memory_order_acquire) / 2;
-  }
+  [[nodiscard]] std::uint64_t version() const { return seq_.load(std::memory_order_acquire) / 2; }
 
  private:
   // Word-wise relaxed atomic copies keep the race between writer and reader defined.
-  static constexpr std::size_t kWords = (sizeof(T) + sizeof(std::uint64_t) - 1) / sizeof(std::uint64_t);
+  static constexpr std::size_t kWords =
+      (sizeof(T) + sizeof(std::uint64_t) - 1) / sizeof(std::uint64_t);
 
   void copy_in(const T& value) {
     std::array<std::uint64_t, kWords> tmp{};

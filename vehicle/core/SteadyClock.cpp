@@ -17,8 +17,7 @@ std::int64_t SteadyClock::now_utc_us() const {
 }
 
 void SteadyClock::sleep_until_mono_ns(std::int64_t t) const {
-  std::this_thread::sleep_until(
-      std::chrono::steady_clock::time_point(std::chrono::nanoseconds(t)));
+  std::this_thread::sleep_until(std::chrono::steady_clock::time_point(std::chrono::nanoseconds(t)));
 }
 
 }  // namespace scorpion::vehicle::core

@@ -12,13 +12,13 @@ inline constexpr int kMaxThrusters = 12;
 struct VehicleState {
   std::int64_t t_mono_ns = 0;  // when the sample was taken, not when it was published
   std::int64_t t_utc_us = 0;
-  std::array<double, 3> position_ned{};   // m; valid only when position_valid
+  std::array<double, 3> position_ned{};  // m; valid only when position_valid
   bool position_valid = false;
   std::array<double, 4> attitude_wxyz{1, 0, 0, 0};  // rotation body FRD -> world NED
-  std::array<double, 3> velocity_body{};  // u, v, w in m/s
+  std::array<double, 3> velocity_body{};            // u, v, w in m/s
   bool velocity_valid = false;
-  std::array<double, 3> rates_body{};     // p, q, r in rad/s
-  double depth_m = 0;                     // positive down, from the depth sensor
+  std::array<double, 3> rates_body{};  // p, q, r in rad/s
+  double depth_m = 0;                  // positive down, from the depth sensor
   double internal_pressure_pa = 101325;
   double internal_temperature_c = 20;
   double bus_voltage_v = 0;

@@ -12,7 +12,10 @@ class InputWatchdog {
       : timeout_ns_(static_cast<std::int64_t>(timeout_s * 1e9)),
         disarm_ns_(static_cast<std::int64_t>(disarm_after_s * 1e9)) {}
 
-  void fed(std::int64_t rx_mono_ns) { last_rx_ns_ = rx_mono_ns; has_input_ = true; }
+  void fed(std::int64_t rx_mono_ns) {
+    last_rx_ns_ = rx_mono_ns;
+    has_input_ = true;
+  }
   // Starts the clock over, as if input had just arrived (on arming and on a new pilot).
   void restart(std::int64_t now_ns) { last_rx_ns_ = now_ns; }
   void forget() { has_input_ = false; }
@@ -21,9 +24,7 @@ class InputWatchdog {
   [[nodiscard]] double age_s(std::int64_t now_ns) const {
     return static_cast<double>(now_ns - last_rx_ns_) * 1e-9;
   }
-  [[nodiscard]] bool stale(std::int64_t now_ns) const {
-    return now_ns - last_rx_ns_ > timeout_ns_;
-  }
+  [[nodiscard]] bool stale(std::int64_t now_ns) const { return now_ns - last_rx_ns_ > timeout_ns_; }
   // True once input has been stale long enough that the failsafe disarms (0 = never).
   [[nodiscard]] bool disarm_due(std::int64_t now_ns) const {
     return disarm_ns_ > 0 && now_ns - last_rx_ns_ > timeout_ns_ + disarm_ns_;

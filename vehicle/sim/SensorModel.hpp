@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <numbers>
 #include <random>
 
 #include <Eigen/Core>
@@ -10,6 +11,8 @@
 
 namespace scorpion::vehicle::sim {
 
+inline constexpr double kRadPerDeg = std::numbers::pi / 180;
+
 // Noise figures of the simulated sensors; angles in rad, rates in Hz, SI elsewhere.
 struct SensorConfig {
   std::uint64_t seed = 1;
@@ -18,11 +21,11 @@ struct SensorConfig {
   double depth_sigma_m = 0.002;
   double depth_max_m = 10.0;
   // Gyro: white noise plus a slow, bounded bias wander (first-order Gauss-Markov).
-  double gyro_sigma_rad_s = 0.3 * 0.017453292519943295;
-  double gyro_bias_sigma_rad_s = 0.05 * 0.017453292519943295;
+  double gyro_sigma_rad_s = 0.3 * kRadPerDeg;
+  double gyro_bias_sigma_rad_s = 0.05 * kRadPerDeg;
   double gyro_bias_time_s = 300;
-  double roll_pitch_sigma_rad = 0.2 * 0.017453292519943295;
-  double yaw_sigma_rad = 0.5 * 0.017453292519943295;
+  double roll_pitch_sigma_rad = 0.2 * kRadPerDeg;
+  double yaw_sigma_rad = 0.5 * kRadPerDeg;
   // Position source: DVL-like velocity over ground, and, for now, simulator ground truth
   // with noise as the position (no dead reckoning yet). Off: both are reported invalid.
   bool position_source = true;

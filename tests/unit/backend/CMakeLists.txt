@@ -1,1 +1,1 @@
-# unit tests of backend: scorpion_add_unit_test(backend <files>)
+scorpion_add_unit_test(backend SimBackendTest.cpp)

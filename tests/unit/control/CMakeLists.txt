@@ -1,1 +1,2 @@
-# unit tests of control: scorpion_add_unit_test(control <files>)
+scorpion_add_unit_test(control StickShaperTest.cpp InputMappingTest.cpp PidTest.cpp
+                       ControlLoopTest.cpp)

@@ -1,1 +1,1 @@
-# unit tests of proto: scorpion_add_unit_test(proto <files>)
+scorpion_add_unit_test(proto ClientMessagesTest.cpp ServerMessagesTest.cpp)

@@ -1,1 +1,1 @@
-# unit tests of server: scorpion_add_unit_test(server <files>)
+scorpion_add_unit_test(server PilotLeaseTest.cpp ServerConfigTest.cpp RoutesTest.cpp)

@@ -1,1 +1,2 @@
-# unit tests of sim: scorpion_add_unit_test(sim <files>)
+scorpion_add_unit_test(sim HydroParamsTest.cpp RigidBodySimTest.cpp ThrusterModelTest.cpp
+                       SensorModelTest.cpp SimConfigTest.cpp)

@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Sets up, builds (release and ASan+UBSan) and runs every test. CI runs exactly this.
+#   package-scripts/test.sh
+set -euo pipefail
+cd "$(dirname "$0")/.."
+start=$(date +%s)
+package-scripts/setup.sh release asan
+mkdir -p tests/artifacts
+status=0
+echo "== release build: every test (unit, integration, browser, checks) =="
+ctest --preset release -j2 || status=1
+echo "== ASan+UBSan build: unit and non-browser integration tests =="
+ctest --preset asan -j2 -LE browser || status=1
+echo "test.sh: finished in $(( $(date +%s) - start )) s, status $status"
+exit $status

@@ -1,0 +1,444 @@
+// End-to-end test of the browser console against the real scorpiond and Debian's Chromium:
+//   SCORPIOND=build/release/server/scorpiond node --test tests/browser/console.test.mjs
+// Environment: SCORPIOND (server binary), SCORPION_ARTIFACTS (screenshots and logs, default
+// tests/artifacts), CHROMIUM (default /usr/bin/chromium), SCORPION_README_SCREENSHOT (a path
+// to also save the pilot screenshot to, e.g. docs/console.png).
+import assert from 'node:assert/strict';
+import { spawn } from 'node:child_process';
+import { once } from 'node:events';
+import { copyFile, mkdir, mkdtemp, rm, writeFile } from 'node:fs/promises';
+import { existsSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import path from 'node:path';
+import { test } from 'node:test';
+import { fileURLToPath } from 'node:url';
+
+import { chromium } from 'playwright-core';
+
+const REPO = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
+const SCORPIOND = path.resolve(process.env.SCORPIOND ?? path.join(REPO, 'build/release/server/scorpiond'));
+const ARTIFACTS = path.resolve(process.env.SCORPION_ARTIFACTS ?? path.join(REPO, 'tests/artifacts'));
+const CHROMIUM = process.env.CHROMIUM ?? '/usr/bin/chromium';
+const README_SHOT = process.env.SCORPION_README_SCREENSHOT;
+
+const HARD_TIMEOUT_MS = 90_000;
+const HOST = 'rov.test'; // mapped to 127.0.0.1 in Chromium, so the page is not a secure context
+const PILOT_NAME = 'browser-test';
+
+// Screen and REST are read a few tens of milliseconds apart, so they differ by what the vehicle
+// moved in that time: a fixed allowance plus speed (or turn rate) times the sample-time gap.
+const POS_TOL_M = 0.2;
+const ANGLE_TOL_DEG = 5;
+
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+const angleDiffDeg = (a, b) => ((((a - b) % 360) + 540) % 360) - 180;
+
+function startServer(log, port = 0) {
+  return new Promise((resolve, reject) => {
+    const child = spawn(SCORPIOND, ['--port', String(port)], { stdio: ['ignore', 'pipe', 'pipe'] });
+    let out = '';
+    const timer = setTimeout(() => {
+      child.kill('SIGKILL');
+      reject(new Error(`scorpiond printed no URL within 15 s; output so far:\n${out}`));
+    }, 15_000);
+    const onData = (chunk) => {
+      const text = chunk.toString();
+      out += text;
+      log.push(text);
+      const m = /http:\/\/127\.0\.0\.1:(\d+)\//.exec(out);
+      if (m) {
+        clearTimeout(timer);
+        resolve({ child, port: Number(m[1]) });
+      }
+    };
+    child.stdout.on('data', onData);
+    child.stderr.on('data', onData);
+    child.on('error', (err) => {
+      clearTimeout(timer);
+      reject(new Error(`cannot start scorpiond at ${SCORPIOND}: ${err.message}`));
+    });
+    child.on('exit', (code, signal) => {
+      clearTimeout(timer);
+      reject(new Error(`scorpiond exited (code ${code}, signal ${signal}) before printing its URL:\n${out}`));
+    });
+  });
+}
+
+async function stopServer(child) {
+  if (child.exitCode !== null || child.signalCode !== null) {
+    return { code: child.exitCode, signal: child.signalCode };
+  }
+  const exited = once(child, 'exit');
+  child.kill('SIGTERM');
+  const killer = setTimeout(() => child.kill('SIGKILL'), 10_000);
+  const [code, signal] = await exited;
+  clearTimeout(killer);
+  return { code, signal };
+}
+
+/** Runs in the page before its scripts: a standard-mapping pad the test moves, and a tap on sends. */
+function installVirtualGamepad() {
+  const pad = {
+    id: 'Virtual standard gamepad (test)',
+    index: 0,
+    connected: true,
+    mapping: 'standard',
+    timestamp: 0,
+    axes: [0, 0, 0, 0],
+    buttons: Array.from({ length: 17 }, () => ({ pressed: false, touched: false, value: 0 })),
+  };
+  window.__pad = {
+    setAxes(axes) {
+      pad.axes = axes.slice(0, 4);
+      pad.timestamp = performance.now();
+    },
+    setButton(i, value) {
+      pad.buttons[i] = { pressed: value > 0.5, touched: value > 0, value };
+      pad.timestamp = performance.now();
+    },
+  };
+  Object.defineProperty(Navigator.prototype, 'getGamepads', {
+    configurable: true,
+    value() {
+      const copy = { ...pad, axes: pad.axes.slice(), buttons: pad.buttons.map((b) => ({ ...b })) };
+      return [copy, null, null, null];
+    },
+  });
+  window.__sent = [];
+  // Set by the test to stall the pilot's input on the wire, as a dying link would.
+  window.__dropInputs = false;
+  const send = WebSocket.prototype.send;
+  WebSocket.prototype.send = function (data) {
+    try {
+      const m = JSON.parse(data);
+      if (m.type === 'input' && window.__dropInputs) return undefined;
+      window.__sent.push({ t: performance.now(), type: m.type, seq: m.seq, axes: m.axes });
+      if (window.__sent.length > 4000) window.__sent.splice(0, 2000);
+    } catch {
+      // Not JSON: the console never sends that, and the server will say so.
+    }
+    return send.call(this, data);
+  };
+}
+
+async function readScreen(page) {
+  return page.evaluate(() => {
+    const text = (id) => document.getElementById(id)?.textContent ?? null;
+    const num = (id) => Number.parseFloat(text(id));
+    const stamp = document.getElementById('telemetry-stamp');
+    return {
+      depth: num('depth'),
+      heading: num('heading'),
+      roll: num('roll'),
+      pitch: num('pitch'),
+      x: num('pos-x'),
+      y: num('pos-y'),
+      armed: text('armed'),
+      mode: text('mode'),
+      link: text('link'),
+      pilot: text('pilot'),
+      seq: Number.parseInt(text('tel-seq'), 10),
+      tMonoNs: Number(stamp?.dataset.tMonoNs),
+    };
+  });
+}
+
+async function getJson(port, p) {
+  const r = await fetch(`http://127.0.0.1:${port}/api/v1${p}`);
+  assert.equal(r.status, 200, `GET ${p} answered ${r.status}`);
+  return r.json();
+}
+
+/** Screen against GET /state, with tolerances widened by how far apart the two samples are. */
+async function checkAgreement(page, port, label, log) {
+  const s = await readScreen(page);
+  const st = await getJson(port, '/state');
+  const dtS = Math.abs(st.t_mono_ns - s.tMonoNs) / 1e9;
+  assert.ok(Number.isFinite(dtS), `${label}: the screen shows the time of its sample`);
+  assert.ok(dtS < 0.5, `${label}: screen sample is ${dtS.toFixed(3)} s older than GET /state`);
+  const v = st.velocity;
+  const speed = Math.hypot(v.u, v.v, v.w);
+  const posTol = POS_TOL_M + speed * dtS;
+  const angTol = ANGLE_TOL_DEG + (Math.max(Math.abs(v.p), Math.abs(v.q), Math.abs(v.r)) * 180 * dtS) / Math.PI;
+  const deg = (rad) => (rad * 180) / Math.PI;
+  const diffs = {
+    depth: Math.abs(s.depth - st.depth_m),
+    x: Math.abs(s.x - st.pose.x),
+    y: Math.abs(s.y - st.pose.y),
+    heading: Math.abs(angleDiffDeg(s.heading, st.heading_deg)),
+    roll: Math.abs(angleDiffDeg(s.roll, deg(st.pose.roll))),
+    pitch: Math.abs(angleDiffDeg(s.pitch, deg(st.pose.pitch))),
+  };
+  log.push(
+    `${label}: dt ${(dtS * 1000).toFixed(0)} ms, tol ${posTol.toFixed(3)} m / ${angTol.toFixed(1)} deg, ` +
+      `diffs ${Object.entries(diffs).map(([k, d]) => `${k} ${d.toFixed(3)}`).join(', ')}`,
+  );
+  for (const k of ['depth', 'x', 'y']) {
+    assert.ok(diffs[k] <= posTol, `${label}: ${k} on screen vs GET /state differs by ${diffs[k]} m (tolerance ${posTol})`);
+  }
+  for (const k of ['heading', 'roll', 'pitch']) {
+    assert.ok(diffs[k] <= angTol, `${label}: ${k} on screen vs GET /state differs by ${diffs[k]} deg (tolerance ${angTol})`);
+  }
+  assert.equal(s.armed, st.armed ? 'armed' : 'disarmed', `${label}: armed state`);
+  assert.equal(s.mode, st.mode, `${label}: mode`);
+  return s;
+}
+
+const textIs = (page, id, want, timeout = 5000) =>
+  page.waitForFunction(([i, w]) => document.getElementById(i)?.textContent === w, [id, want], { timeout });
+
+test('console drives the simulated vehicle and shows what the server reports', { timeout: HARD_TIMEOUT_MS + 15_000 }, async (t) => {
+  assert.ok(existsSync(SCORPIOND), `no scorpiond at ${SCORPIOND}: build it or set SCORPIOND`);
+  assert.ok(existsSync(CHROMIUM), `no Chromium at ${CHROMIUM}: apt-get install chromium or set CHROMIUM`);
+  await mkdir(ARTIFACTS, { recursive: true });
+  const serverLog = [];
+  const notes = [];
+  const userDir = await mkdtemp(path.join(tmpdir(), 'scorpion-chromium-'));
+  let server = null;
+  let context = null;
+  let pilot = null;
+  let failure = null;
+  const killOnExit = () => server?.child.kill('SIGKILL');
+  process.on('exit', killOnExit);
+  // The hard deadline tears everything down, which makes whatever step is waiting fail.
+  const deadline = setTimeout(() => {
+    failure ??= new Error(`browser test passed its ${HARD_TIMEOUT_MS / 1000} s deadline`);
+    context?.close().catch(() => {});
+    server?.child.kill('SIGKILL');
+  }, HARD_TIMEOUT_MS);
+
+  try {
+    server = await startServer(serverLog);
+    const { port } = server;
+    const origin = `http://${HOST}:${port}`;
+    context = await chromium.launchPersistentContext(userDir, {
+      executablePath: CHROMIUM,
+      headless: true,
+      viewport: { width: 1280, height: 800 },
+      args: [
+        '--no-sandbox',
+        '--disable-gpu',
+        '--disable-background-networking',
+        '--disable-component-update',
+        '--disable-sync',
+        '--no-first-run',
+        `--host-resolver-rules=MAP ${HOST} 127.0.0.1`,
+      ],
+    });
+    await context.addInitScript(installVirtualGamepad);
+    const pageErrors = [];
+    const foreign = [];
+    // While the test has the server down, Chromium itself logs each refused reconnect.
+    let serverDown = false;
+    context.on('request', (req) => {
+      const u = req.url();
+      if (!u.startsWith(`${origin}/`) && !u.startsWith(`ws://${HOST}:${port}/`) && !u.startsWith('data:')) foreign.push(u);
+    });
+    const watch = (page, name) => {
+      page.on('pageerror', (err) => pageErrors.push(`${name}: ${err.message}`));
+      page.on('console', (msg) => {
+        if (msg.type() !== 'error') return;
+        if (serverDown && /WebSocket connection to .* failed/.test(msg.text())) return;
+        pageErrors.push(`${name} console: ${msg.text()}`);
+      });
+    };
+
+    // --- pilot view ---------------------------------------------------------------------
+    pilot = context.pages()[0] ?? (await context.newPage());
+    watch(pilot, 'pilot');
+    await pilot.goto(`${origin}/?name=${PILOT_NAME}`);
+    assert.equal(await pilot.evaluate(() => window.isSecureContext), false, 'http://rov.test is an insecure context');
+    await textIs(pilot, 'link', 'connected', 10_000);
+    await textIs(pilot, 'pilot', 'you');
+    await pilot.waitForFunction(() => Number.isFinite(Number.parseFloat(document.getElementById('depth').textContent)));
+
+    const st0 = await getJson(port, '/state');
+    assert.equal(st0.pilot?.name, PILOT_NAME, 'the server has this console as pilot');
+    assert.equal(st0.pilot?.via, 'ws');
+
+    // Input keeps flowing at >= 20 Hz while nothing changes (the heartbeat, not on-change).
+    await sleep(1500);
+    const rate = await pilot.evaluate(() => {
+      const now = performance.now();
+      const inputs = window.__sent.filter((m) => m.type === 'input' && m.t > now - 1000);
+      const increasing = inputs.every((m, i) => i === 0 || m.seq > inputs[i - 1].seq);
+      return { count: inputs.length, increasing };
+    });
+    notes.push(`input messages in 1 s with the pad at rest: ${rate.count}`);
+    assert.ok(rate.count >= 20, `only ${rate.count} input messages in the last second`);
+    assert.ok(rate.increasing, 'input seq strictly increases');
+
+    // A real change each time (scorpiond starts in stabilize), confirmed by the server.
+    for (const mode of ['manual', 'depth_hold', 'stabilize']) {
+      await pilot.selectOption('#mode-select', mode);
+      await textIs(pilot, 'mode', mode);
+      assert.equal((await getJson(port, '/state')).mode, mode, `GET /state says ${mode}`);
+    }
+    await checkAgreement(pilot, port, 'at rest', notes);
+    const start = await readScreen(pilot);
+
+    // A deflected stick makes the server refuse to arm, and the console says why.
+    await pilot.evaluate(() => window.__pad.setAxes([0, 0, 0, -1]));
+    await sleep(200);
+    await pilot.click('#arm-btn');
+    await pilot.waitForFunction(() => /arm refused/.test(document.getElementById('cmd-status').textContent));
+    notes.push(`arm with a deflected stick: ${await pilot.textContent('#cmd-status')}`);
+    assert.equal((await getJson(port, '/state')).armed, false, 'not armed with a deflected stick');
+    await pilot.evaluate(() => window.__pad.setAxes([0, 0, 0, 0]));
+    await sleep(200);
+
+    await pilot.click('#arm-btn');
+    await textIs(pilot, 'armed', 'armed');
+    assert.equal((await getJson(port, '/state')).armed, true, 'GET /state says armed');
+
+    // Forward and down, then forward while turning right.
+    await pilot.evaluate(() => window.__pad.setAxes([0, 1, 0, -1]));
+    for (let i = 0; i < 3; i++) {
+      await sleep(1000);
+      await checkAgreement(pilot, port, `driving down+forward ${i + 1} s`, notes);
+    }
+    await pilot.evaluate(() => window.__pad.setAxes([0.7, 0, 0, -0.6]));
+    const pilotShot = path.join(ARTIFACTS, 'console-pilot.png');
+    for (let i = 0; i < 3; i++) {
+      await sleep(1000);
+      await checkAgreement(pilot, port, `turning ${i + 1} s`, notes);
+      // Mid-manoeuvre, so the picture shows a track, deflected sticks and working thrusters.
+      if (i === 1) await pilot.screenshot({ path: pilotShot });
+    }
+    if (README_SHOT) await copyFile(pilotShot, path.resolve(README_SHOT));
+    const axesSeen = await pilot.evaluate(() => window.__sent.filter((m) => m.type === 'input').at(-1).axes);
+    assert.deepEqual(axesSeen.slice(0, 4), [0.7, 0, 0, -0.6], 'the console sends the pad as it is');
+    await pilot.evaluate(() => window.__pad.setAxes([0, 0, 0, 0]));
+    await sleep(1500);
+    const end = await checkAgreement(pilot, port, 'sticks centred', notes);
+
+    const moved = Math.hypot(end.x - start.x, end.y - start.y);
+    notes.push(
+      `moved ${moved.toFixed(2)} m, depth ${start.depth} -> ${end.depth} m, heading ${start.heading} -> ${end.heading} deg`,
+    );
+    assert.ok(end.depth - start.depth > 0.2, `depth went from ${start.depth} to ${end.depth} m`);
+    assert.ok(Math.abs(angleDiffDeg(end.heading, start.heading)) > 10, `heading went from ${start.heading} to ${end.heading}`);
+    assert.ok(moved > 0.5, `position moved only ${moved} m`);
+
+
+    // --- stale input: the server's alert is shown prominently -----------------------------
+    await pilot.evaluate(() => {
+      window.__dropInputs = true;
+    });
+    await pilot.waitForSelector('#alerts li.prominent[data-code="input_stale"]', { timeout: 5000 });
+    await pilot.waitForFunction(() => /Input stale/.test(document.getElementById('banners').textContent));
+    // The age follows when known: "stale (0.6 s)".
+    await pilot.waitForFunction(() => document.getElementById('input-state').textContent.startsWith('stale'));
+    const alerts = await getJson(port, '/alerts');
+    const list = Array.isArray(alerts) ? alerts : alerts.alerts;
+    assert.ok(list.some((a) => a.code === 'input_stale'), 'GET /alerts has the input_stale alert');
+    await pilot.evaluate(() => {
+      window.__dropInputs = false;
+    });
+    await pilot.waitForFunction(() => document.getElementById('input-state').textContent.startsWith('fresh'));
+    await pilot.waitForFunction(() => !/Input stale/.test(document.getElementById('banners').textContent));
+
+    // --- observer view at tablet size ---------------------------------------------------
+    const observer = await context.newPage();
+    watch(observer, 'observer');
+    await observer.setViewportSize({ width: 1024, height: 768 });
+    await observer.goto(`${origin}/observer.html`);
+    await observer.waitForURL(/role=observer/);
+    await textIs(observer, 'link', 'connected', 10_000);
+    await textIs(observer, 'pilot', PILOT_NAME);
+    assert.equal(await observer.locator('#arm-btn').count(), 0, 'observer has no arm button');
+    assert.equal(await observer.locator('#disarm-btn').count(), 0, 'observer has no disarm button');
+    assert.equal(await observer.locator('#mode-select').count(), 0, 'observer has no mode select');
+    // Alerts raised before the observer joined come from GET /api/v1/alerts.
+    await observer.waitForSelector('#alerts li.prominent[data-code="input_stale"]', { timeout: 5000 });
+    await observer.waitForFunction(() => Number.isFinite(Number.parseFloat(document.getElementById('depth').textContent)));
+    const seqA = (await readScreen(observer)).seq;
+    // Live: the pilot turns, and the observer sees the heading follow.
+    const obsStart = await readScreen(observer);
+    await pilot.evaluate(() => window.__pad.setAxes([-0.8, 0, 0, 0]));
+    await sleep(1500);
+    await checkAgreement(observer, port, 'observer while turning', notes);
+    await pilot.evaluate(() => window.__pad.setAxes([0, 0, 0, 0]));
+    const obsEnd = await readScreen(observer);
+    assert.ok(obsEnd.seq > seqA, 'observer telemetry keeps arriving');
+    assert.ok(
+      Math.abs(angleDiffDeg(obsEnd.heading, obsStart.heading)) > 5,
+      `observer heading went from ${obsStart.heading} to ${obsEnd.heading}`,
+    );
+    const overflow = await observer.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
+    assert.ok(overflow <= 0, `observer view is ${overflow} px wider than a 1024 px tablet`);
+    await observer.screenshot({ path: path.join(ARTIFACTS, 'console-observer.png') });
+    assert.equal((await getJson(port, '/state')).pilot?.name, PILOT_NAME, 'an observer does not take the lease');
+
+    // --- keyboard fallback: a held key drives, and blur lets go of it --------------------
+    const lastAxes = () => pilot.evaluate(() => window.__sent.filter((m) => m.type === 'input').at(-1).axes);
+    assert.notEqual(await pilot.evaluate(() => document.activeElement?.tagName), 'SELECT', 'no control keeps the focus');
+    await pilot.keyboard.down('KeyW');
+    await sleep(200);
+    assert.equal((await lastAxes())[3], -1, 'W pushes surge forward');
+    await pilot.evaluate(() => window.dispatchEvent(new Event('blur')));
+    await sleep(200);
+    assert.equal((await lastAxes())[3], 0, 'losing focus releases the held key');
+    await pilot.keyboard.up('KeyW');
+
+    // --- pad buttons reach the server's mapping: Back (8) disarms, Start (9) arms ---------
+    await pilot.evaluate(() => window.__pad.setButton(8, 1));
+    await textIs(pilot, 'armed', 'disarmed');
+    await pilot.evaluate(() => window.__pad.setButton(8, 0));
+    await sleep(200);
+    await pilot.evaluate(() => window.__pad.setButton(9, 1));
+    await textIs(pilot, 'armed', 'armed');
+    await pilot.evaluate(() => window.__pad.setButton(9, 0));
+
+    // --- disarm, lose the server, get it back -------------------------------------------
+    await pilot.click('#disarm-btn');
+    await textIs(pilot, 'armed', 'disarmed');
+    await textIs(observer, 'armed', 'disarmed');
+    assert.equal((await getJson(port, '/state')).armed, false, 'GET /state says disarmed');
+
+    serverDown = true;
+    const firstExit = await stopServer(server.child);
+    assert.deepEqual(firstExit, { code: 0, signal: null }, 'scorpiond exits with 0 on SIGTERM');
+    server = null;
+    await textIs(pilot, 'link', 'reconnecting', 5000);
+    await textIs(pilot, 'link', 'lost', 10_000);
+    await pilot.waitForFunction(() => /Link lost/.test(document.getElementById('banners').textContent));
+    await pilot.screenshot({ path: path.join(ARTIFACTS, 'console-link-lost.png') });
+    server = await startServer(serverLog, port);
+    await textIs(pilot, 'link', 'connected', 15_000);
+    await textIs(pilot, 'pilot', 'you', 5000);
+    await textIs(observer, 'link', 'connected', 15_000);
+    await textIs(observer, 'pilot', PILOT_NAME, 5000);
+    serverDown = false;
+    assert.equal((await getJson(port, '/state')).pilot?.name, PILOT_NAME, 'the pilot got its lease back');
+
+    await pilot.click('#pilot-btn');
+    await textIs(pilot, 'pilot', 'nobody');
+    await textIs(observer, 'pilot', 'nobody');
+    assert.equal((await getJson(port, '/state')).pilot, null, 'the lease was released');
+    assert.equal(await pilot.locator('#arm-btn').isDisabled(), true, 'no arming without the lease');
+    // And taken again, on the same socket.
+    await pilot.click('#pilot-btn');
+    await textIs(pilot, 'pilot', 'you');
+    assert.equal((await getJson(port, '/state')).pilot?.name, PILOT_NAME, 'the lease was taken again');
+
+    assert.deepEqual(pageErrors, [], 'no script errors in the pages');
+    assert.deepEqual(foreign, [], 'nothing loaded from outside the vehicle');
+  } catch (err) {
+    failure ??= err;
+    if (pilot !== null) await pilot.screenshot({ path: path.join(ARTIFACTS, 'console-failure.png') }).catch(() => {});
+  } finally {
+    clearTimeout(deadline);
+    await context?.close().catch(() => {});
+    let exit = null;
+    if (server !== null) exit = await stopServer(server.child);
+    process.off('exit', killOnExit);
+    await writeFile(path.join(ARTIFACTS, 'console-test.log'), `${notes.join('\n')}\n--- scorpiond ---\n${serverLog.join('')}`);
+    await rm(userDir, { recursive: true, force: true });
+    for (const n of notes) t.diagnostic(n);
+    if (failure === null && exit !== null) {
+      assert.deepEqual(exit, { code: 0, signal: null }, 'scorpiond exits with 0 on SIGTERM');
+    }
+  }
+  if (failure !== null) throw failure;
+});

@@ -1,0 +1,246 @@
+// The control loop stepped by a ManualClock against the real simulator backend: a whole dive
+// in simulated time, in well under a second of wall time.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "vehicle/backend/SimBackend.hpp"
+#include "vehicle/control/AllocationStage.hpp"
+#include "vehicle/control/ControlLoop.hpp"
+#include "vehicle/core/Euler.hpp"
+#include "vehicle/core/ManualClock.hpp"
+
+using namespace scorpion::vehicle;
+using control::ControlCommand;
+using control::ControlEvent;
+
+namespace {
+
+// Forwards to the simulator and remembers what was written, to check the last write.
+class RecordingBackend final : public backend::VehicleBackend {
+ public:
+  explicit RecordingBackend(backend::VehicleBackend& inner) : inner_(inner) {}
+  std::string name() const override { return inner_.name(); }
+  backend::BackendCapabilities capabilities() const override { return inner_.capabilities(); }
+  std::error_code configure() override { return inner_.configure(); }
+  std::error_code activate() override { return inner_.activate(); }
+  std::error_code deactivate() override { return inner_.deactivate(); }
+  void shutdown() override { inner_.shutdown(); }
+  bool active() const override { return inner_.active(); }
+  core::VehicleState read(std::int64_t now) override { return inner_.read(now); }
+  std::error_code write(const core::ActuatorCommand& c) override {
+    last = c;
+    ++writes;
+    return inner_.write(c);
+  }
+  core::ActuatorCommand last{};
+  int writes = 0;
+
+ private:
+  backend::VehicleBackend& inner_;
+};
+
+class ControlLoopTest : public ::testing::Test {
+ protected:
+  ControlLoopTest()
+      : sim_(sim_config(), clock_),
+        rec_(sim_),
+        stage_(allocation::vectored_6dof_layout(), {}),
+        loop_(control::ControlLoopConfig{}, clock_, rec_, stage_) {
+    EXPECT_FALSE(sim_.configure());
+  }
+  static sim::SimConfig sim_config() {
+    sim::SimConfig c;
+    c.initial_depth_m = 3.0;
+    return c;
+  }
+
+  // Steps the loop for `seconds` at 200 Hz; sends `axes` as fresh input each cycle if given.
+  void run(double seconds, const std::vector<double>* axes = nullptr) {
+    const int n = static_cast<int>(seconds * 200);
+    for (int i = 0; i < n; ++i) {
+      if (axes != nullptr) send_input(*axes);
+      clock_.advance_ns(5'000'000);
+      loop_.step();
+    }
+  }
+  void send_input(const std::vector<double>& axes) {
+    ControlCommand c;
+    c.kind = ControlCommand::Kind::kInput;
+    c.input.seq = ++seq_;
+    c.input.t_rx_mono_ns = clock_.now_mono_ns();
+    c.input.axis_count = static_cast<int>(axes.size());
+    for (std::size_t i = 0; i < axes.size(); ++i) c.input.axes[i] = axes[i];
+    ASSERT_TRUE(loop_.submit(c));
+  }
+  void command(ControlCommand::Kind k, control::ControlMode m = control::ControlMode::kManual) {
+    ControlCommand c;
+    c.kind = k;
+    c.mode = m;
+    c.id = ++ids_;
+    ASSERT_TRUE(loop_.submit(c));
+  }
+  // Events since the last call.
+  std::vector<ControlEvent> events() {
+    std::vector<ControlEvent> out;
+    while (cursor_ < loop_.events().head()) {
+      ControlEvent e;
+      if (loop_.events().read(++cursor_, e)) out.push_back(e);
+    }
+    return out;
+  }
+  static bool has(const std::vector<ControlEvent>& ev, std::string_view code) {
+    for (const auto& e : ev) {
+      if (e.code_str() == code) return true;
+    }
+    return false;
+  }
+  control::ControlSnapshot snap() const {
+    control::ControlSnapshot s;
+    loop_.snapshots().read(s);
+    return s;
+  }
+  bool neutral() const {
+    for (int i = 0; i < rec_.last.thruster_count; ++i) {
+      if (!rec_.last.neutral && rec_.last.thrust_n[static_cast<std::size_t>(i)] != 0.0)
+        return false;
+    }
+    return true;
+  }
+
+  core::ManualClock clock_{1'000'000'000};
+  backend::SimBackend sim_;
+  RecordingBackend rec_;
+  control::AllocationStage stage_;
+  control::ControlLoop loop_;
+  std::int64_t seq_ = 0;
+  std::uint64_t ids_ = 0;
+  std::uint64_t cursor_ = 0;
+};
+
+const std::vector<double> kCentred{0, 0, 0, 0};
+const std::vector<double> kForward{0, 0, 0, -1};
+
+}  // namespace
+
+TEST_F(ControlLoopTest, ArmsDrivesForwardAndGoesNeutralWhenInputStops) {
+  run(0.5, &kCentred);
+  command(ControlCommand::Kind::kArm);
+  run(0.1, &kCentred);
+  ASSERT_TRUE(snap().armed);
+  const double x0 = sim_.truth().position_ned.x();
+  run(10.0, &kForward);
+  EXPECT_GT(sim_.truth().position_ned.x() - x0, 2.0);
+  EXPECT_FALSE(neutral());
+  events();
+
+  // Input stops: neutral within the 0.5 s timeout (plus one cycle), with an alert.
+  int cycles = 0;
+  while (!neutral() && cycles < 400) {
+    run(0.005);
+    ++cycles;
+  }
+  EXPECT_LE(cycles * 0.005, 0.5 + 0.006);
+  EXPECT_GE(cycles * 0.005, 0.5 - 0.006);
+  const auto ev = events();
+  EXPECT_TRUE(has(ev, "input_stale"));
+  EXPECT_TRUE(snap().armed);
+  EXPECT_FALSE(snap().depth_held);  // holds cleared
+
+  // And after the failsafe time it disarms.
+  run(3.1);
+  EXPECT_FALSE(snap().armed);
+  EXPECT_TRUE(has(events(), "failsafe_disarm"));
+}
+
+TEST_F(ControlLoopTest, ArmingIsRefusedWithADeflectedStick) {
+  run(0.2, &kForward);
+  command(ControlCommand::Kind::kArm);
+  run(0.02, &kForward);
+  const auto ev = events();
+  ASSERT_TRUE(has(ev, "arm_refused"));
+  EXPECT_FALSE(snap().armed);
+  run(0.2, &kCentred);
+  command(ControlCommand::Kind::kArm);
+  run(0.02, &kCentred);
+  EXPECT_TRUE(snap().armed);
+}
+
+TEST_F(ControlLoopTest, StopWritesNeutralLastEvenAtFullStick) {
+  run(0.2, &kCentred);
+  command(ControlCommand::Kind::kArm);
+  run(1.0, &kForward);
+  ASSERT_FALSE(neutral());
+  send_input(kForward);
+  loop_.stop();
+  EXPECT_TRUE(rec_.last.neutral);
+}
+
+TEST_F(ControlLoopTest, PilotLostGivesNeutralAtOnce) {
+  run(0.2, &kCentred);
+  command(ControlCommand::Kind::kArm);
+  run(1.0, &kForward);
+  ASSERT_FALSE(neutral());
+  command(ControlCommand::Kind::kPilotLost);
+  run(0.005);
+  EXPECT_TRUE(neutral());
+  EXPECT_TRUE(has(events(), "pilot_lost"));
+}
+
+TEST_F(ControlLoopTest, SequenceNumbersMustRise) {
+  run(0.2, &kCentred);
+  command(ControlCommand::Kind::kArm);
+  run(0.5, &kForward);
+  const auto seq = snap().input_seq;
+  ControlCommand late;
+  late.kind = ControlCommand::Kind::kInput;
+  late.input.seq = seq - 10;
+  late.input.t_rx_mono_ns = clock_.now_mono_ns();
+  late.input.axis_count = 4;
+  ASSERT_TRUE(loop_.submit(late));
+  clock_.advance_ns(5'000'000);
+  loop_.step();
+  EXPECT_EQ(snap().input_seq, seq);
+}
+
+// A slightly buoyant vehicle in depth hold, sticks centred, for a minute of simulated time.
+TEST_F(ControlLoopTest, DepthHoldHoldsDepthAndHeading) {
+  command(ControlCommand::Kind::kSetMode, control::ControlMode::kDepthHold);
+  run(0.5, &kCentred);
+  command(ControlCommand::Kind::kArm);
+  run(0.1, &kCentred);
+  const double z0 = sim_.truth().position_ned.z();
+  // Judged on the true attitude: the yaw sensor's own noise (0.5 deg) is not a control error.
+  auto true_yaw = [&] {
+    const auto& q = sim_.truth().attitude;
+    return core::euler_zyx_from_quaternion({q.w(), q.x(), q.y(), q.z()})[2];
+  };
+  const double yaw0 = true_yaw();
+  double worst = 0, worst_yaw = 0;
+  for (int i = 0; i < 60; ++i) {
+    run(1.0, &kCentred);
+    worst = std::max(worst, std::abs(sim_.truth().position_ned.z() - z0));
+    worst_yaw = std::max(worst_yaw, std::abs(core::wrap_pi(true_yaw() - yaw0)));
+  }
+  EXPECT_LT(worst, 0.05) << "depth error " << worst << " m";
+  EXPECT_LT(worst_yaw, 0.035) << "heading error " << worst_yaw << " rad";
+  // Without the hold (manual, neutral sticks) the same vehicle floats up.
+  command(ControlCommand::Kind::kSetMode, control::ControlMode::kManual);
+  run(40.0, &kCentred);
+  EXPECT_LT(sim_.truth().position_ned.z(), z0 - 0.3);
+}
+
+TEST_F(ControlLoopTest, StabilizeHoldsHeadingAfterTheYawStickIsReleased) {
+  run(0.2, &kCentred);
+  command(ControlCommand::Kind::kArm);
+  run(0.1, &kCentred);
+  const std::vector<double> yaw_right{0.8, 0, 0, 0};
+  run(2.0, &yaw_right);
+  const auto e1 = core::euler_zyx_from_quaternion(snap().state.attitude_wxyz);
+  EXPECT_GT(e1[2], 0.3);  // turned clockwise seen from above
+  run(2.0, &kCentred);
+  const auto e2 = core::euler_zyx_from_quaternion(snap().state.attitude_wxyz);
+  run(10.0, &kCentred);
+  const auto e3 = core::euler_zyx_from_quaternion(snap().state.attitude_wxyz);
+  EXPECT_LT(std::abs(core::wrap_pi(e3[2] - e2[2])), 0.05);
+}

@@ -1,0 +1,64 @@
+#include <gtest/gtest.h>
+
+#include "proto/ClientMessages.hpp"
+
+using namespace scorpion::proto;
+
+namespace {
+FieldError error_of(std::string_view text) {
+  const auto m = parse_client_message(text);
+  const auto* e = std::get_if<FieldError>(&m);
+  return e ? *e : FieldError{"none", "", ""};
+}
+}  // namespace
+
+TEST(ClientMessages, ParsesAFullInputSnapshot) {
+  const auto m = parse_client_message(
+      R"({"type":"input","seq":42,"t_client_ms":1.5,"axes":[0,-1,0.5,1],"buttons":[0,1,true,0.25]})");
+  const auto* in = std::get_if<InputMsg>(&m);
+  ASSERT_NE(in, nullptr);
+  EXPECT_EQ(in->input.seq, 42);
+  EXPECT_EQ(in->input.axis_count, 4);
+  EXPECT_DOUBLE_EQ(in->input.axes[1], -1.0);
+  EXPECT_EQ(in->input.button_count, 4);
+  EXPECT_TRUE(in->input.pressed(1));
+  EXPECT_TRUE(in->input.pressed(2));
+  EXPECT_FALSE(in->input.pressed(3));
+}
+
+TEST(ClientMessages, NamesTheFieldThatIsWrong) {
+  EXPECT_EQ(error_of("{nope").code, "bad_json");
+  EXPECT_EQ(error_of("42").code, "bad_type");
+  EXPECT_EQ(error_of(R"({"seq":1})").field, "type");
+  EXPECT_EQ(error_of(R"({"type":"teleport"})").code, "unknown_type");
+  const auto e = error_of(R"({"type":"input","seq":1,"axes":[0,0,"x"]})");
+  EXPECT_EQ(e.code, "bad_type");
+  EXPECT_EQ(e.field, "axes[2]");
+  EXPECT_NE(e.message.find("axes[2]"), std::string::npos);
+  EXPECT_EQ(error_of(R"({"type":"input","seq":-1,"axes":[]})").code, "out_of_range");
+  EXPECT_EQ(error_of(R"({"type":"input","seq":1.5,"axes":[]})").code, "bad_type");
+  EXPECT_EQ(error_of(R"({"type":"input","seq":1,"axes":[1.01]})").field, "axes[0]");
+  EXPECT_EQ(error_of(R"({"type":"input","seq":1,"axes":[0],"buttons":[2]})").field, "buttons[0]");
+  EXPECT_EQ(error_of(R"({"type":"set_mode","mode":"x"})").code, "unknown_mode");
+  EXPECT_EQ(error_of(R"({"type":"hello","protocol":"2.0","role":"pilot"})").code,
+            "protocol_mismatch");
+  EXPECT_EQ(error_of(R"({"type":"hello","protocol":"1.0","role":"pilot","name":")" +
+                     std::string(100, 'n') + "\"}")
+                .field,
+            "name");
+}
+
+TEST(ClientMessages, EchoesTheIdOfARefusedCommand) {
+  std::int64_t id = 0;
+  parse_client_message(R"({"type":"set_mode","id":77})", &id);
+  EXPECT_EQ(id, 77);
+}
+
+TEST(ClientMessages, ProtocolCompatibilityIsByMajorVersion) {
+  EXPECT_TRUE(protocol_compatible("1.0"));
+  EXPECT_TRUE(protocol_compatible("1.7"));
+  EXPECT_TRUE(protocol_compatible("1"));
+  EXPECT_FALSE(protocol_compatible("2.0"));
+  EXPECT_FALSE(protocol_compatible("one"));
+  EXPECT_FALSE(protocol_compatible(""));
+}

@@ -1,0 +1,208 @@
+// Wiring only: builds the client, the input loop and the views, and redraws on new data.
+
+import { AlertStore, AlertView, alertsFromResponse } from './alerts.js';
+import { AttitudeIndicator } from './attitude.js';
+import { ConsoleClient, cleanName, socketUrlFor } from './connection.js';
+import { Controls } from './controls.js';
+import { GamepadSource } from './gamepad.js';
+import { InputLoop } from './input-loop.js';
+import { KEY_BINDINGS, KeyboardSource } from './keyboard.js';
+import { DepthStrip, PositionPlot, TrackHistory } from './position-plot.js';
+import { StatusView, currentStatus } from './status-view.js';
+import { StickView } from './sticks.js';
+import { TelemetryView } from './telemetry-view.js';
+
+const NAME_KEY = 'scorpion.console.name';
+
+function consoleRole(params) {
+  return params.get('role') === 'observer' || document.documentElement.dataset.role === 'observer'
+    ? 'observer'
+    : 'pilot';
+}
+
+function initialName(params, role) {
+  const fromUrl = params.get('name');
+  if (fromUrl) return cleanName(fromUrl);
+  try {
+    const saved = localStorage.getItem(NAME_KEY);
+    if (saved) return cleanName(saved);
+  } catch {
+    // Storage can be disabled; a generated name is fine then.
+  }
+  // Math.random, not crypto.randomUUID: the console runs in an insecure (plain http) context.
+  return `${role}-${Math.floor(Math.random() * 0xffff).toString(16).padStart(4, '0')}`;
+}
+
+function saveName(name) {
+  try {
+    localStorage.setItem(NAME_KEY, name);
+  } catch {
+    // Not saving only means typing the name again next time.
+  }
+}
+
+function renderKeyHelp(el) {
+  const rows = KEY_BINDINGS.map((b) => `<kbd>${b.key}</kbd> ${b.help}`);
+  rows.push('<kbd>Shift</kbd> half stick', '<kbd>Esc</kbd> disarm');
+  el.innerHTML = rows.map((r) => `<span>${r}</span>`).join('');
+}
+
+function main() {
+  const params = new URLSearchParams(location.search);
+  const role = consoleRole(params);
+  document.documentElement.dataset.role = role;
+  if (role === 'observer') {
+    // Observers get no controls at all, not merely disabled ones.
+    for (const el of document.querySelectorAll('.pilot-only')) el.remove();
+    document.title = 'Scorpion observer';
+    document.getElementById('view-name').textContent = 'observer';
+  }
+
+  const name = initialName(params, role);
+  const client = new ConsoleClient({
+    url: params.get('ws') ?? socketUrlFor(location),
+    name,
+    wantPilot: role === 'pilot' && params.get('take') !== '0',
+  });
+
+  const history = new TrackHistory();
+  const attitude = new AttitudeIndicator(document.getElementById('attitude'));
+  const plot = new PositionPlot(document.getElementById('track'), history);
+  const strip = new DepthStrip(document.getElementById('depth-strip'), history);
+  const telemetryView = new TelemetryView(document, document.getElementById('thrusters'));
+  const statusView = new StatusView(document);
+  const alertStore = new AlertStore();
+  const alertView = new AlertView(document.getElementById('alerts'), alertStore);
+  alertView.render();
+
+  let controls = null;
+  let sticks = null;
+  let inputLoop = null;
+  let keyboard = null;
+  if (role === 'pilot') {
+    controls = new Controls(document, client);
+    const nameInput = document.getElementById('name-input');
+    nameInput.value = name;
+    nameInput.addEventListener('change', () => {
+      client.name = cleanName(nameInput.value);
+      nameInput.value = client.name;
+      saveName(client.name);
+    });
+    keyboard = new KeyboardSource({ onDisarm: () => controls.run('disarm', () => client.disarm()) });
+    keyboard.attach();
+    renderKeyHelp(document.getElementById('key-help'));
+    const gamepad = new GamepadSource();
+    sticks = new StickView(document.getElementById('sticks'), document.getElementById('stick-text'));
+    const padName = document.getElementById('pad-name');
+    inputLoop = new InputLoop({
+      gamepad,
+      keyboard,
+      send: (axes, buttons) => client.sendInput(axes, buttons),
+      onSnapshot: (snap, source) => {
+        sticks.set(snap, source);
+        const label = gamepad.pad
+          ? `${gamepad.pad.id}${gamepad.pad.mapping === 'standard' ? '' : ' (not standard mapping!)'}`
+          : 'no gamepad (press one of its buttons): keyboard';
+        if (padName.textContent !== label) padName.textContent = label;
+      },
+    });
+    inputLoop.start();
+  }
+
+  // Alerts: the server's recent list on every (re)connect, then the live ones.
+  let localAlertId = 0;
+  const addLocalAlert = (severity, code, message) => {
+    const t = client.telemetry;
+    const elapsedMs = client.lastTelemetryRxMs === null ? 0 : performance.now() - client.lastTelemetryRxMs;
+    alertStore.add({
+      id: `local-${++localAlertId}`,
+      severity,
+      code,
+      message,
+      t_mono_ns: (t?.t_mono_ns ?? 0) + elapsedMs * 1e6,
+      t_utc_us: Date.now() * 1000,
+    });
+    alertView.render();
+  };
+  client.addEventListener('alert', (e) => {
+    if (alertStore.add(e.detail)) alertView.render();
+  });
+  client.addEventListener('welcome', () => {
+    fetch('/api/v1/alerts', { cache: 'no-store' })
+      .then((r) => (r.ok ? r.json() : []))
+      .then((body) => {
+        let added = false;
+        for (const a of alertsFromResponse(body)) added = alertStore.add(a) || added;
+        if (added) alertView.render();
+      })
+      .catch(() => {
+        // The live alerts still arrive over the socket; the history is a convenience.
+      });
+  });
+  let wasLost = false;
+  client.addEventListener('link', (e) => {
+    if (e.detail.link === 'lost') {
+      wasLost = true;
+      addLocalAlert('warning', 'console_link_lost', 'no connection to the vehicle');
+    } else if (e.detail.link === 'connected' && wasLost) {
+      wasLost = false;
+      addLocalAlert('info', 'console_link_restored', 'connected to the vehicle again');
+    }
+  });
+  client.addEventListener('problem', (e) => {
+    if (e.detail.code === 'pilot_taken' && controls !== null) {
+      controls.say(`pilot refused: ${e.detail.message}`, 'bad');
+    } else if (e.detail.code === 'protocol_mismatch') {
+      addLocalAlert('critical', 'protocol_mismatch', e.detail.message);
+    }
+  });
+
+  let telemetryDirty = true;
+  client.addEventListener('telemetry', (e) => {
+    const t = e.detail;
+    const pose = t.pose ?? {};
+    history.add((t.t_mono_ns ?? 0) / 1e9, pose.x, pose.y, t.depth_m, t.position_valid !== false);
+    telemetryDirty = true;
+  });
+  const resized = new ResizeObserver(() => {
+    telemetryDirty = true;
+  });
+  for (const c of document.querySelectorAll('canvas')) resized.observe(c);
+  document.getElementById('clear-track')?.addEventListener('click', () => {
+    history.clear();
+    telemetryDirty = true;
+  });
+
+  const frame = () => {
+    const status = currentStatus(client.state, client.telemetry);
+    const self = client.isPilot;
+    const ageMs = client.telemetryAgeMs();
+    const prominentAlert = alertStore.latestProminent(client.telemetry?.t_mono_ns ?? null);
+    statusView.render({ link: client.link, telemetryAgeMs: ageMs, status, self, prominentAlert });
+    // Figures from a link that is down or silent are history: grey them out.
+    document.body.classList.toggle('stale-data', client.link !== 'connected' || ageMs > 1000);
+    if (controls !== null) controls.render({ self, status });
+    if (telemetryDirty) {
+      telemetryDirty = false;
+      const t = client.telemetry;
+      if (t !== null) {
+        telemetryView.render(t);
+        const p = t.pose ?? {};
+        attitude.set(p.roll, p.pitch, p.yaw);
+        plot.set(p.x, p.y, p.yaw, t.position_valid !== false);
+      }
+      attitude.draw();
+      plot.draw();
+      strip.draw();
+    }
+    if (sticks !== null) sticks.draw();
+    requestAnimationFrame(frame);
+  };
+  requestAnimationFrame(frame);
+
+  client.start();
+  // A handle for debugging from the developer tools; nothing in the page depends on it.
+  window.scorpionConsole = { client, inputLoop, history, alertStore, keyboard };
+}
+
+main();
