@@ -10,7 +10,8 @@ add_library(scorpion_server STATIC
   StaticFiles.cpp
   VehicleGateway.cpp
   WsHub.cpp
-  WsSession.cpp)
+  WsSession.cpp
+  tools/ScorpionCli.cpp)
 target_include_directories(scorpion_server PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(scorpion_server PUBLIC BOOST_ASIO_SEPARATE_COMPILATION
                            BOOST_BEAST_SEPARATE_COMPILATION BOOST_ASIO_NO_DEPRECATED
@@ -20,3 +21,6 @@ target_link_libraries(scorpion_server PUBLIC scorpion_proto scorpion_vehicle Boo
 
 add_executable(scorpiond main.cpp)
 target_link_libraries(scorpiond PRIVATE scorpion_server scorpion_warnings)
+
+add_executable(scorpion tools/scorpion_main.cpp)
+target_link_libraries(scorpion PRIVATE scorpion_server scorpion_warnings)

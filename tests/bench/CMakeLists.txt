@@ -1,1 +1,3 @@
-# bench tests
+# Benchmark programs: they print figures (recorded in docs/benchmarks.md); they are not tests.
+add_subdirectory(control)
+add_subdirectory(allocation)

@@ -22,7 +22,9 @@ AllocationLimits AllocationLimits::from_layout(const ThrusterLayout& layout, con
     const auto& t = layout.thrusters[static_cast<std::size_t>(i)];
     l.lower(i) = t.reversed ? -forward : -reverse;
     l.upper(i) = t.reversed ? reverse : forward;
-    if (!t.enabled) l.disable(i);
+    if (!t.enabled) {
+      l.disable(i);
+    }
   }
   return l;
 }
@@ -33,7 +35,9 @@ bool AllocationLimits::valid() const {
     return false;
   }
   for (int i = 0; i < size(); ++i) {
-    if (!std::isfinite(lower(i)) || !std::isfinite(upper(i)) || lower(i) > upper(i)) return false;
+    if (!std::isfinite(lower(i)) || !std::isfinite(upper(i)) || lower(i) > upper(i)) {
+      return false;
+    }
   }
   return true;
 }
@@ -41,7 +45,9 @@ bool AllocationLimits::valid() const {
 AllocationLimits AllocationLimits::slewed(const ThrustVector& f_prev, double rate_n_per_s,
                                           double dt_s) const {
   AllocationLimits out = *this;
-  if (f_prev.size() != size() || !(rate_n_per_s >= 0.0) || !(dt_s >= 0.0)) return out;
+  if (f_prev.size() != size() || !(rate_n_per_s >= 0.0) || !(dt_s >= 0.0)) {
+    return out;
+  }
   const double step = rate_n_per_s * dt_s;
   for (int i = 0; i < size(); ++i) {
     const double lo = std::max(lower(i), f_prev(i) - step);
@@ -66,7 +72,9 @@ void AllocationLimits::disable(int i) {
 
 Wrench AllocationLimits::axis_capacity(const Effectiveness& b) const {
   Wrench cap = Wrench::Zero();
-  if (b.cols() != size()) return cap;
+  if (b.cols() != size()) {
+    return cap;
+  }
   for (int j = 0; j < 6; ++j) {
     double positive = 0.0;
     double negative = 0.0;

@@ -17,7 +17,9 @@ constexpr int kBudgetSteps = 40;
 double angle_between(const Wrench& a, const Wrench& b) {
   const double na = a.norm();
   const double nb = b.norm();
-  if (na == 0.0 || nb == 0.0) return 0.0;
+  if (na == 0.0 || nb == 0.0) {
+    return 0.0;
+  }
   return std::acos(std::clamp(a.dot(b) / (na * nb), -1.0, 1.0));
 }
 
@@ -59,7 +61,9 @@ void Allocator::set_weights(const Wrench& w) {
 
 double Allocator::running_current(const ThrustVector& f) const {
   double total = 0.0;
-  for (int i = 0; i < size(); ++i) total += mapper_.running_current_a(i, f(i));
+  for (int i = 0; i < size(); ++i) {
+    total += mapper_.running_current_a(i, f(i));
+  }
   return total;
 }
 
@@ -69,24 +73,34 @@ double Allocator::budget_scale(const ThrustVector& f, double budget_a, double ov
   // hard bounds (they contain 0) and keeps the wrench's direction.
   double s_ok = 0.0;
   double h_ok = running_current(0.0 * f) - budget_a;
-  if (h_ok > 0.0) return 0.0;  // even neutral draws too much: stop everything
+  if (h_ok > 0.0) {
+    return 0.0;  // even neutral draws too much: stop everything
+  }
   double s_over = 1.0;
   double h_over = over_at_one;
   int side = 0;
   for (int k = 0; k < kBudgetSteps && s_over - s_ok > kBudgetScaleResolution; ++k) {
     double s = (s_ok * h_over - s_over * h_ok) / (h_over - h_ok);
-    if (!(s > s_ok && s < s_over)) s = 0.5 * (s_ok + s_over);
+    if (!(s > s_ok && s < s_over)) {
+      s = 0.5 * (s_ok + s_over);
+    }
     const double h = running_current(s * f) - budget_a;
     if (h > 0.0) {
       s_over = s;
       h_over = h;
-      if (side == 1) h_ok *= 0.5;
+      if (side == 1) {
+        h_ok *= 0.5;
+      }
       side = 1;
     } else {
       s_ok = s;
       h_ok = h;
-      if (h >= -kBudgetToleranceA) break;
-      if (side == -1) h_over *= 0.5;
+      if (h >= -kBudgetToleranceA) {
+        break;
+      }
+      if (side == -1) {
+        h_over *= 0.5;
+      }
       side = -1;
     }
   }
@@ -107,7 +121,9 @@ AllocationResult Allocator::allocate(const Wrench& tau_desired, const Allocation
   const bool usable = limits.size() == n && limits.valid();
   if (!usable || !tau_desired.allFinite()) {
     r.status = AllocationStatus::kInvalidInput;
-    if (usable) r.solution_n = r.solution_n.cwiseMax(limits.lower).cwiseMin(limits.upper);
+    if (usable) {
+      r.solution_n = r.solution_n.cwiseMax(limits.lower).cwiseMin(limits.upper);
+    }
   } else {
     const SolveReport report = solve(tau_desired, limits, r.solution_n);
     r.iterations = report.iterations;

@@ -15,24 +15,34 @@ using Bound = BoxQpSolver::Bound;
 bool cholesky_solve(Matrix& a, int m, Vector& b) {
   for (int j = 0; j < m; ++j) {
     double d = a(j, j);
-    for (int k = 0; k < j; ++k) d -= a(j, k) * a(j, k);
-    if (!(d > 0.0)) return false;
+    for (int k = 0; k < j; ++k) {
+      d -= a(j, k) * a(j, k);
+    }
+    if (!(d > 0.0)) {
+      return false;
+    }
     const double l = std::sqrt(d);
     a(j, j) = l;
     for (int i = j + 1; i < m; ++i) {
       double s = a(i, j);
-      for (int k = 0; k < j; ++k) s -= a(i, k) * a(j, k);
+      for (int k = 0; k < j; ++k) {
+        s -= a(i, k) * a(j, k);
+      }
       a(i, j) = s / l;
     }
   }
   for (int i = 0; i < m; ++i) {
     double s = b(i);
-    for (int k = 0; k < i; ++k) s -= a(i, k) * b(k);
+    for (int k = 0; k < i; ++k) {
+      s -= a(i, k) * b(k);
+    }
     b(i) = s / a(i, i);
   }
   for (int i = m - 1; i >= 0; --i) {
     double s = b(i);
-    for (int k = i + 1; k < m; ++k) s -= a(k, i) * b(k);
+    for (int k = i + 1; k < m; ++k) {
+      s -= a(k, i) * b(k);
+    }
     b(i) = s / a(i, i);
   }
   return true;
@@ -50,8 +60,12 @@ BoxQpSolver::Report BoxQpSolver::solve(const Matrix& h, const Vector& g, const V
   const bool warm = size_ == n;
   for (int i = 0; i < n; ++i) {
     auto& b = set_[static_cast<std::size_t>(i)];
-    if (!warm) b = Bound::kFree;
-    if (lo(i) == hi(i)) b = Bound::kLower;  // a fixed variable never moves
+    if (!warm) {
+      b = Bound::kFree;
+    }
+    if (lo(i) == hi(i)) {
+      b = Bound::kLower;  // a fixed variable never moves
+    }
     const double start = warm ? last_x_(i) : 0.0;
     x(i) = b == Bound::kLower   ? lo(i)
            : b == Bound::kUpper ? hi(i)
@@ -75,20 +89,27 @@ BoxQpSolver::Report BoxQpSolver::solve(const Matrix& h, const Vector& g, const V
     ++report.iterations;
     int m = 0;
     for (int i = 0; i < n; ++i) {
-      if (set_[static_cast<std::size_t>(i)] == Bound::kFree)
+      if (set_[static_cast<std::size_t>(i)] == Bound::kFree) {
         free_index[static_cast<std::size_t>(m++)] = i;
+      }
     }
     // The minimiser over the free variables with the others held at their bounds.
     for (int a = 0; a < m; ++a) {
       const int i = free_index[static_cast<std::size_t>(a)];
       double rhs = -g(i);
       for (int k = 0; k < n; ++k) {
-        if (set_[static_cast<std::size_t>(k)] != Bound::kFree) rhs -= h(i, k) * x(k);
+        if (set_[static_cast<std::size_t>(k)] != Bound::kFree) {
+          rhs -= h(i, k) * x(k);
+        }
       }
       z(a) = rhs;
-      for (int c = 0; c <= a; ++c) hff(a, c) = h(i, free_index[static_cast<std::size_t>(c)]);
+      for (int c = 0; c <= a; ++c) {
+        hff(a, c) = h(i, free_index[static_cast<std::size_t>(c)]);
+      }
     }
-    if (!cholesky_solve(hff, m, z)) break;  // H not positive definite: keep the feasible x
+    if (!cholesky_solve(hff, m, z)) {
+      break;  // H not positive definite: keep the feasible x
+    }
 
     // Walk toward it; stop at the first bound in the way.
     double alpha = 1.0;
@@ -129,7 +150,9 @@ BoxQpSolver::Report BoxQpSolver::solve(const Matrix& h, const Vector& g, const V
     double worst_violation = grad_tol;
     for (int i = 0; i < n; ++i) {
       const Bound b = set_[static_cast<std::size_t>(i)];
-      if (b == Bound::kFree || lo(i) == hi(i)) continue;
+      if (b == Bound::kFree || lo(i) == hi(i)) {
+        continue;
+      }
       const double violation = b == Bound::kLower ? -grad(i) : grad(i);
       if (violation > worst_violation) {
         worst_violation = violation;

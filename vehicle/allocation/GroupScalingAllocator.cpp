@@ -27,10 +27,14 @@ void mix_group(const std::array<double, 6>& input, const Input (&group)[3],
   std::array<double, GroupScalingAllocator::kMotors> part{};
   double largest = 1.0;
   for (int m = 0; m < GroupScalingAllocator::kMotors; ++m) {
-    for (Input a : group) part[static_cast<std::size_t>(m)] += kFactors[m][a] * input[a];
+    for (Input a : group) {
+      part[static_cast<std::size_t>(m)] += kFactors[m][a] * input[a];
+    }
     largest = std::max(largest, std::abs(part[static_cast<std::size_t>(m)]));
   }
-  for (std::size_t m = 0; m < part.size(); ++m) out[m] += part[m] / largest;
+  for (std::size_t m = 0; m < part.size(); ++m) {
+    out[m] += part[m] / largest;
+  }
 }
 
 }  // namespace
@@ -47,8 +51,9 @@ GroupScalingAllocator::GroupScalingAllocator(const Effectiveness& b, PwmMapper m
   unit_thrust_ = nominal.lower.cwiseAbs().cwiseMin(nominal.upper);
   for (int a = 0; a < 6; ++a) {
     double g = 0.0;
-    for (int m = 0; m < kMotors; ++m)
+    for (int m = 0; m < kMotors; ++m) {
       g += effectiveness()(kAxisRow[a], m) * kFactors[m][a] * unit_thrust_(m);
+    }
     if (!(std::abs(g) > 1e-9)) {
       throw std::invalid_argument("GroupScalingAllocator: input " + std::to_string(a) +
                                   " (roll pitch yaw throttle forward lateral) moves nothing on "
@@ -63,7 +68,9 @@ std::array<double, GroupScalingAllocator::kMotors> GroupScalingAllocator::mix(
   std::array<double, kMotors> out{};
   mix_group(input, kVertical, out);
   mix_group(input, kHorizontal, out);
-  for (double& o : out) o = std::clamp(o, -1.0, 1.0);
+  for (double& o : out) {
+    o = std::clamp(o, -1.0, 1.0);
+  }
   return out;
 }
 

@@ -70,7 +70,9 @@ PwmMapper::Output PwmMapper::map(int i, double thrust_n) {
   const double start = start_thrust_n(i, thrust_n);
   const double magnitude = std::abs(thrust_n);
   on = magnitude > 0.0 && magnitude >= (on ? config_.release_fraction * start : start);
-  if (!on) return {kNeutralUs, 0.0, table_.current_at_pwm(kNeutralUs)};
+  if (!on) {
+    return {kNeutralUs, 0.0, table_.current_at_pwm(kNeutralUs)};
+  }
   return map_running(i, thrust_n);
 }
 

@@ -35,7 +35,9 @@ std::string_view trim(std::string_view s) {
 
 bool parse_number(std::string_view field, double& out) {
   field = trim(field);
-  if (field.empty()) return false;
+  if (field.empty()) {
+    return false;
+  }
   const auto* end = field.data() + field.size();
   const auto [ptr, ec] = std::from_chars(field.data(), end, out);
   return ec == std::errc() && ptr == end && std::isfinite(out);
@@ -56,7 +58,9 @@ ParsedSheet parse_sheet(std::string_view text, const std::string& source) {
     const std::string_view line = trim(text.substr(0, nl));
     text = nl == std::string_view::npos ? std::string_view{} : text.substr(nl + 1);
     ++line_no;
-    if (line.empty()) continue;
+    if (line.empty()) {
+      continue;
+    }
 
     double fields[kColKgf + 1] = {};
     int count = 0;
@@ -69,10 +73,14 @@ ParsedSheet parse_sheet(std::string_view text, const std::string& source) {
         break;
       }
       ++count;
-      if (comma == std::string_view::npos) break;
+      if (comma == std::string_view::npos) {
+        break;
+      }
       rest = rest.substr(comma + 1);
     }
-    if (!numeric && line_no == 1 && sheet.rows.empty()) continue;  // the header
+    if (!numeric && line_no == 1 && sheet.rows.empty()) {
+      continue;  // the header
+    }
     if (!numeric || count <= kColKgf) {
       throw std::invalid_argument(source + ":" + std::to_string(line_no) +
                                   ": expected numbers in the columns PWM (us), RPM, Current (A), "
@@ -81,16 +89,24 @@ ParsedSheet parse_sheet(std::string_view text, const std::string& source) {
     sheet.rows.push_back({fields[kColPwm], fields[kColKgf] * kNewtonPerKgf, fields[kColCurrent]});
     volts_sum += fields[kColVoltage];
   }
-  if (!sheet.rows.empty()) sheet.volts = volts_sum / static_cast<double>(sheet.rows.size());
+  if (!sheet.rows.empty()) {
+    sheet.volts = volts_sum / static_cast<double>(sheet.rows.size());
+  }
   return sheet;
 }
 
 // Linear interpolation of one column over rows sorted by PWM; clamped at the ends.
 template <typename Get>
 double interpolate(const std::vector<T200Table::Row>& rows, double pwm_us, Get get) {
-  if (rows.empty()) return 0.0;
-  if (!(pwm_us > rows.front().pwm_us)) return get(rows.front());
-  if (!(pwm_us < rows.back().pwm_us)) return get(rows.back());
+  if (rows.empty()) {
+    return 0.0;
+  }
+  if (!(pwm_us > rows.front().pwm_us)) {
+    return get(rows.front());
+  }
+  if (!(pwm_us < rows.back().pwm_us)) {
+    return get(rows.back());
+  }
   const auto hi = std::upper_bound(rows.begin(), rows.end(), pwm_us,
                                    [](double p, const T200Table::Row& r) { return p < r.pwm_us; });
   const auto lo = hi - 1;
@@ -165,11 +181,17 @@ T200Table T200Table::at_voltage(double volts) {
     return from_rows(e.volts, std::move(sheet.rows), source);
   };
   std::size_t upper = 1;
-  while (upper + 1 < tables.size() && volts > tables[upper].volts) ++upper;
+  while (upper + 1 < tables.size() && volts > tables[upper].volts) {
+    ++upper;
+  }
   const auto& a = tables[upper - 1];
   const auto& b = tables[upper];
-  if (volts == a.volts) return load(a);
-  if (volts == b.volts) return load(b);
+  if (volts == a.volts) {
+    return load(a);
+  }
+  if (volts == b.volts) {
+    return load(b);
+  }
 
   const T200Table low = load(a);
   const T200Table high = load(b);
@@ -200,7 +222,9 @@ double T200Table::max_reverse_n() const {
 }
 
 double T200Table::pwm_for_thrust(double thrust_n) const {
-  if (fit_.empty() || thrust_n == 0.0 || std::isnan(thrust_n)) return kNeutralUs;
+  if (fit_.empty() || thrust_n == 0.0 || std::isnan(thrust_n)) {
+    return kNeutralUs;
+  }
   const auto by_thrust = [](const Row& r, double t) { return r.thrust_n < t; };
   if (thrust_n > 0.0) {
     if (thrust_n >= fit_.back().thrust_n) {

@@ -1,1 +1,1 @@
-scorpion_add_unit_test(server PilotLeaseTest.cpp ServerConfigTest.cpp RoutesTest.cpp)
+scorpion_add_unit_test(server PilotLeaseTest.cpp ServerConfigTest.cpp RoutesTest.cpp ScorpionCliTest.cpp)

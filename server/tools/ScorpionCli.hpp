@@ -1,0 +1,17 @@
+#pragma once
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace scorpion::server::tools {
+
+// `scorpion`, the command-line tool for offline work (no server, no vehicle):
+//   scorpion layout                     the thrusters, the effectiveness matrix, axis capacity
+//   scorpion allocate X Y Z K M N       a wrench (N, N m) -> thrusts, PWM, current, achieved
+//   scorpion config check FILE          validate a scorpiond configuration file
+//   scorpion version
+// Returns the process exit code; prints errors naming what failed.
+int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
+}  // namespace scorpion::server::tools

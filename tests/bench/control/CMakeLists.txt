@@ -1,0 +1,2 @@
+add_executable(bench_control_step ControlStepBench.cpp)
+target_link_libraries(bench_control_step PRIVATE scorpion_vehicle scorpion_warnings)

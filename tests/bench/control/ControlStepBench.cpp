@@ -1,0 +1,60 @@
+// Wall-clock cost of one control cycle (commands, simulator to now, modes, BVLS allocation,
+// publish) at 200 Hz in stabilize with full forward stick: median, p99 and max, and how much
+// faster than real time the simulated dive runs. A benchmark, not a test: it prints figures.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <vector>
+
+#include "vehicle/backend/SimBackend.hpp"
+#include "vehicle/control/AllocationStage.hpp"
+#include "vehicle/control/ControlLoop.hpp"
+#include "vehicle/core/ManualClock.hpp"
+
+using namespace scorpion::vehicle;
+
+int main() {
+  core::ManualClock clock(1'000'000'000);
+  backend::SimBackend sim(sim::SimConfig{}, clock);
+  sim.configure();
+  control::AllocationStage stage(allocation::vectored_6dof_layout(), {});
+  control::ControlLoop loop(control::ControlLoopConfig{}, clock, sim, stage);
+  constexpr int kSteps = 200 * 120;  // two simulated minutes
+  std::vector<double> us;
+  us.reserve(kSteps);
+  std::int64_t seq = 0;
+  auto input = [&](double surge) {
+    control::ControlCommand c;
+    c.kind = control::ControlCommand::Kind::kInput;
+    c.input.seq = ++seq;
+    c.input.t_rx_mono_ns = clock.now_mono_ns();
+    c.input.axis_count = 4;
+    c.input.axes[3] = surge;
+    loop.submit(c);
+  };
+  for (int i = 0; i < 40; ++i) {
+    input(0);
+    clock.advance_ns(5'000'000);
+    loop.step();
+  }
+  control::ControlCommand arm;
+  arm.kind = control::ControlCommand::Kind::kArm;
+  loop.submit(arm);
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int i = 0; i < kSteps; ++i) {
+    input(i % 4000 < 2000 ? -1.0 : 0.3);
+    clock.advance_ns(5'000'000);
+    const auto a = std::chrono::steady_clock::now();
+    loop.step();
+    us.push_back(
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - a).count());
+  }
+  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::sort(us.begin(), us.end());
+  std::printf(
+      "control step (200 Hz, sim 1 ms RK4, BVLS): median %.1f us, p99 %.1f us, max %.1f us\n",
+      us[us.size() / 2], us[us.size() * 99 / 100], us.back());
+  std::printf("%d steps = %.0f s simulated in %.3f s wall: %.0fx real time\n", kSteps,
+              kSteps / 200.0, total, kSteps / 200.0 / total);
+  return 0;
+}
