@@ -12,7 +12,7 @@ packages=(
   libboost1.81-dev nlohmann-json3-dev libeigen3-dev libgtest-dev libgmock-dev
   clang-format curl ca-certificates
   chromium
-  python3-numpy python3-decorator
+  python3-numpy python3-decorator liblbfgsb0
 )
 command -v node >/dev/null 2>&1 || packages+=(nodejs)
 command -v npm >/dev/null 2>&1 || packages+=(npm)

@@ -1,6 +1,7 @@
 // REST as a script uses it: state, lease, commands, errors, and the OpenAPI document.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
+import net from 'node:net';
 import { startServer } from './lib/scorpiond.mjs';
 
 let srv;
@@ -128,4 +129,26 @@ test('the console is served at / without anything from the internet', async () =
   const html = await r.text();
   assert.doesNotMatch(html, /https?:\/\/(?!127\.0\.0\.1)[a-z]/i, 'no external URLs in the page');
   assert.equal((await fetch(srv.url + '/../etc/passwd')).status === 200, false);
+});
+
+function rawExchange(port, bytes) {
+  return new Promise((resolve) => {
+    const sock = net.connect(port, '127.0.0.1');
+    let got = '';
+    sock.on('data', (d) => (got += d));
+    sock.on('close', () => resolve(got));
+    sock.on('error', () => resolve(got));
+    sock.write(bytes);
+    setTimeout(() => sock.end(), 500);
+  });
+}
+
+test('garbage and oversized HTTP requests get a JSON error and the server goes on', async () => {
+  const garbage = await rawExchange(srv.port, 'HELLO THERE\r\n\r\n');
+  assert.match(garbage, /^HTTP\/1\.1 400/);
+  assert.match(garbage, /"code":"bad_request"/);
+  const big = await rawExchange(srv.port, `POST /api/v1/input HTTP/1.1\r\nHost: x\r\nContent-Length: ${200 * 1024}\r\n\r\n` + 'x'.repeat(200 * 1024));
+  assert.match(big, /^HTTP\/1\.1 413/);
+  assert.match(big, /"code":"too_large"/);
+  assert.equal((await call('GET', '/state')).status, 200);
 });

@@ -85,6 +85,19 @@ BoxQpSolver::Report BoxQpSolver::solve(const Matrix& h, const Vector& g, const V
   Matrix hff(n, n);
   Vector z(n);
   Vector grad(n);
+  if (warm) {
+    // Keep only the remembered bounds that the gradient still presses against: freeing the
+    // others now saves one iteration each when the demand has moved far.
+    grad.noalias() = h * x;
+    grad += g;
+    for (int i = 0; i < n; ++i) {
+      auto& b = set_[static_cast<std::size_t>(i)];
+      if ((b == Bound::kLower && grad(i) < 0.0 && lo(i) < hi(i)) ||
+          (b == Bound::kUpper && grad(i) > 0.0 && lo(i) < hi(i))) {
+        b = Bound::kFree;
+      }
+    }
+  }
   while (report.iterations < max_iterations_) {
     ++report.iterations;
     int m = 0;

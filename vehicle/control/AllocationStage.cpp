@@ -8,16 +8,20 @@ AllocationStage::AllocationStage(const allocation::ThrusterLayout& layout, const
       allocator_(setup_.b, setup_.mapper, setup_.limits),
       capacity_(setup_.limits.axis_capacity(setup_.b)) {
   last_.thrust_n = allocation::ThrustVector::Zero(layout.size());
+  last_.command_n = allocation::ThrustVector::Zero(layout.size());
 }
 
 void AllocationStage::solve(const allocation::Wrench& demand, double dt, Output& out) {
-  last_ = allocator_.allocate(demand, setup_.limits.slewed(last_.thrust_n, cfg_.slew_n_per_s, dt));
+  // Slew from the last command, not the delivered thrust: the dead band would otherwise pin a
+  // stopped thruster whenever one slew step is smaller than its start thrust.
+  last_ = allocator_.allocate(demand, setup_.limits.slewed(last_.command_n, cfg_.slew_n_per_s, dt));
   out.thrust_n = last_.thrust_n;
   out.achieved = last_.tau_achieved;
 }
 
 void AllocationStage::neutral() {
   last_.thrust_n.setZero();
+  last_.command_n.setZero();
   allocator_.reset();
 }
 
