@@ -10,6 +10,6 @@ status=0
 echo "== release build: every test (unit, integration, browser, checks) =="
 ctest --preset release -j2 || status=1
 echo "== ASan+UBSan build: unit and non-browser integration tests =="
-ctest --preset asan -j2 -LE browser || status=1
+ctest --preset asan -j2 -LE "browser|check" || status=1
 echo "test.sh: finished in $(( $(date +%s) - start )) s, status $status"
 exit $status
