@@ -35,11 +35,12 @@ void HttpSession::on_read(error_code ec, std::size_t) {
   }
   if (ec) {
     // A malformed or oversized request gets an answer naming the problem, then the close.
-    Request dummy;
-    dummy.version(11);
+    // No request could be read, so answer as HTTP/1.1 to a request that never arrived.
+    Request unread;
+    unread.version(11);
     const bool too_large = ec == http::error::body_limit || ec == http::error::header_limit;
     auto res = json_response(
-        dummy, too_large ? http::status::payload_too_large : http::status::bad_request,
+        unread, too_large ? http::status::payload_too_large : http::status::bad_request,
         proto::rest_error({too_large ? "too_large" : "bad_request",
                            too_large ? "the request is larger than 64 KiB"
                                      : "malformed HTTP request: " + ec.message(),

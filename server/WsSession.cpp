@@ -1,7 +1,5 @@
 #include "server/WsSession.hpp"
 
-#include <iostream>
-
 #include "proto/ProtocolVersion.hpp"
 #include "proto/ServerMessages.hpp"
 #include "server/VehicleGateway.hpp"

@@ -57,8 +57,11 @@ test('input that stops arriving gives neutral and an alert within 0.5 s', async 
   const t0 = Date.now();
   const alert = await obs.next((m) => m.type === 'alert' && m.code === 'input_stale', 2000, { fromIndex: at });
   const first = await obs.next(neutral, 2000, { fromIndex: at });
-  assert.ok(alert._rx - t0 < 500 + 100, `alert after ${alert._rx - t0} ms`);
-  assert.ok(first._rx - t0 < 500 + 100, `neutral after ${first._rx - t0} ms`);
+  // The 0.5 s itself is asserted exactly, in simulated time, by unit.control.ControlLoopTest;
+  // here the wall clock of a loaded CI machine only bounds it: not early, and not much late.
+  assert.ok(alert._rx - t0 >= 450, `alert after ${alert._rx - t0} ms: not before the timeout`);
+  assert.ok(alert._rx - t0 < 1000, `alert after ${alert._rx - t0} ms`);
+  assert.ok(first._rx - t0 < 1000, `neutral after ${first._rx - t0} ms`);
   const st = await obs.next((m) => m.type === 'state' && m.input_stale === true, 2000, { fromIndex: at });
   assert.equal(st.armed, true, 'still armed: the failsafe disarms only later');
   // The pilot sees the same alert; resuming input drives again (holds restart from the state).

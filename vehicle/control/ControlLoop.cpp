@@ -71,6 +71,13 @@ void ControlLoop::go_neutral_and_clear() {
   input_ = PilotInput{};
 }
 
+void ControlLoop::forget_pilot_input(std::int64_t now) {
+  go_neutral_and_clear();
+  watchdog_.forget();
+  // Stale from this instant: no snapshot of the previous pilot may drive the vehicle.
+  watchdog_.restart(now - static_cast<std::int64_t>(cfg_.input_timeout_s * 1e9) - 1);
+}
+
 void ControlLoop::arm(std::uint64_t id, std::int64_t now) {
   using K = ControlEvent::Kind;
   if (armed_) {
@@ -177,16 +184,12 @@ void ControlLoop::apply(const ControlCommand& cmd, std::int64_t now) {
       break;
     case ControlCommand::Kind::kPilotChanged:
       // A new pilot starts its own sequence numbers and must send input before it drives.
-      go_neutral_and_clear();
-      watchdog_.forget();
-      watchdog_.restart(now - static_cast<std::int64_t>(cfg_.input_timeout_s * 1e9) - 1);
+      forget_pilot_input(now);
       if (cmd.id != 0)
         emit(K::kCommandResult, cmd.id, true, safety::AlertSeverity::kInfo, "ok", "pilot changed");
       break;
     case ControlCommand::Kind::kPilotLost:
-      go_neutral_and_clear();
-      watchdog_.forget();
-      watchdog_.restart(now - static_cast<std::int64_t>(cfg_.input_timeout_s * 1e9) - 1);
+      forget_pilot_input(now);
       if (armed_) {
         emit(K::kAlert, 0, true, safety::AlertSeverity::kCritical, "pilot_lost",
              "pilot link lost: thrusters neutral, holds cleared; the vehicle disarms if no pilot "
