@@ -19,6 +19,7 @@ vehicle::sim::SimConfig sim_config(const ServerConfig& cfg) {
   s.seed = cfg.sim_seed;
   s.initial_depth_m = cfg.sim_initial_depth_m;
   s.current_ned = cfg.sim_current_ned;
+  s.bus_voltage_v = cfg.allocation.bus_voltage_v;  // allocation plans for the bus the sim supplies
   return s;
 }
 
@@ -28,7 +29,7 @@ struct App::Parts {
   explicit Parts(const ServerConfig& cfg)
       : layout(vehicle::allocation::vectored_6dof_layout()),
         backend(sim_config(cfg), clock, layout),
-        allocation(layout, {sim_config(cfg).bus_voltage_v}),
+        allocation(layout, cfg.allocation),
         loop(cfg.control, clock, backend, allocation),
         server(ioc, cfg, loop, clock) {}
 

@@ -1,5 +1,7 @@
 #include "server/RestApi.hpp"
 
+#include <cmath>
+
 #include "proto/ClientMessages.hpp"
 #include "proto/EmbeddedDocuments.hpp"
 #include "proto/ServerMessages.hpp"
@@ -67,14 +69,65 @@ http::status status_for(std::string_view code) {
 }  // namespace
 
 RestApi::RestApi(VehicleGateway& gateway, WsHub& hub, const ServerConfig& cfg)
-    : gateway_(gateway), hub_(hub), cfg_(cfg) {}
+    : gateway_(gateway),
+      hub_(hub),
+      cfg_(cfg),
+      dry_run_(vehicle::allocation::vectored_6dof_layout(), cfg.allocation) {}
+
+void RestApi::solve_allocation(const Request& req, const json& body, const Respond& respond) {
+  proto::FieldReader r(body);
+  const auto* w = r.array("wrench", true, 6);
+  vehicle::allocation::Wrench tau;
+  if (r.ok() && w->size() != 6) {
+    r.fail("out_of_range", "wrench", "field 'wrench' must have 6 numbers: X Y Z (N), K M N (N m)");
+  }
+  for (std::size_t k = 0; r.ok() && k < 6; ++k) {
+    const std::string field = "wrench[" + std::to_string(k) + "]";
+    const auto& v = (*w)[k];
+    if (!v.is_number() || !std::isfinite(v.get<double>()) || std::abs(v.get<double>()) > 1e4) {
+      r.fail(v.is_number() ? "out_of_range" : "bad_type", field,
+             "field '" + field + "' must be a number within +-10000 (N or N m)");
+    } else {
+      tau[static_cast<int>(k)] = v.get<double>();
+    }
+  }
+  if (!r.ok()) {
+    respond(error_response(req, http::status::bad_request, *r.error()));
+    return;
+  }
+  const auto& res = dry_run_.dry_run(tau);
+  json thrusters = json::array();
+  for (int i = 0; i < res.thruster_count; ++i) {
+    thrusters.push_back({{"thrust_n", res.thrust_n[i]},
+                         {"command_n", res.command_n[i]},
+                         {"pwm_us", res.pwm_us[i]},
+                         {"current_a", res.current_a[i]},
+                         {"saturated", res.saturated[static_cast<std::size_t>(i)]}});
+  }
+  json demand = json::array(), achieved = json::array();
+  for (int k = 0; k < 6; ++k) {
+    demand.push_back(tau[k]);
+    achieved.push_back(res.tau_achieved[k]);
+  }
+  const json out = {{"thrusters", thrusters},
+                    {"demand", demand},
+                    {"achieved", achieved},
+                    {"total_current_a", res.total_current_a},
+                    {"current_limited", res.current_limited},
+                    {"angle_deg", res.angle_rad * 180.0 / 3.141592653589793},
+                    {"weighted_error", res.weighted_error},
+                    {"status", vehicle::allocation::to_string(res.status)}};
+  respond(json_response(req, http::status::ok, out.dump()));
+}
 
 const std::vector<RestApi::Route>& RestApi::routes() {
   static const std::vector<Route> r = {
-      {"GET", "/api/v1/state"},    {"GET", "/api/v1/telemetry"},    {"GET", "/api/v1/alerts"},
-      {"GET", "/api/v1/config"},   {"GET", "/api/v1/openapi.json"}, {"POST", "/api/v1/pilot"},
-      {"DELETE", "/api/v1/pilot"}, {"POST", "/api/v1/arm"},         {"POST", "/api/v1/disarm"},
-      {"PUT", "/api/v1/mode"},     {"POST", "/api/v1/input"},
+      {"GET", "/api/v1/state"},        {"GET", "/api/v1/telemetry"},
+      {"GET", "/api/v1/alerts"},       {"GET", "/api/v1/config"},
+      {"GET", "/api/v1/openapi.json"}, {"POST", "/api/v1/pilot"},
+      {"DELETE", "/api/v1/pilot"},     {"POST", "/api/v1/arm"},
+      {"POST", "/api/v1/disarm"},      {"PUT", "/api/v1/mode"},
+      {"POST", "/api/v1/input"},       {"POST", "/api/v1/allocation/solve"},
   };
   return r;
 }
@@ -151,6 +204,10 @@ void RestApi::handle(const Request& req, Respond respond) {
   }
   const auto& clock = gateway_.clock();
 
+  if (route == "POST /allocation/solve") {  // a dry run: the vehicle does not move, no lease
+    solve_allocation(req, body, respond);
+    return;
+  }
   if (route == "POST /pilot") {
     proto::FieldReader r(body);
     std::string name;

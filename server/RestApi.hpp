@@ -6,6 +6,7 @@
 
 #include "server/Net.hpp"
 #include "server/ServerConfig.hpp"
+#include "vehicle/control/AllocationStage.hpp"
 
 namespace scorpion::server {
 
@@ -29,9 +30,13 @@ class RestApi {
   void handle(const Request& req, Respond respond);
 
  private:
+  void solve_allocation(const Request& req, const nlohmann::json& body, const Respond& respond);
+
   VehicleGateway& gateway_;
   WsHub& hub_;
   const ServerConfig& cfg_;
+  // Dry runs get a solver of their own: the control loop's is never touched from here.
+  vehicle::control::AllocationStage dry_run_;
 };
 
 // A JSON response with the request's HTTP version and keep-alive.

@@ -98,6 +98,20 @@ const std::vector<Key>& keys() {
          return std::string();
        },
        [](const ServerConfig& c) { return json(c.control.mapping.expo); }},
+      {"allocation", "current_budget_a", "number", 1, 500,
+       "total current all thrusters may draw together (the converters' limit)",
+       [](const json& v, ServerConfig& c) {
+         c.allocation.current_budget_a = v.get<double>();
+         return std::string();
+       },
+       [](const ServerConfig& c) { return json(c.allocation.current_budget_a); }},
+      {"allocation", "slew_n_per_s", "number", 10, 10000,
+       "how fast a thruster's command may change",
+       [](const json& v, ServerConfig& c) {
+         c.allocation.slew_n_per_s = v.get<double>();
+         return std::string();
+       },
+       [](const ServerConfig& c) { return json(c.allocation.slew_n_per_s); }},
       {"sim", "seed", "integer", 0, 9.007199254740991e15, "simulator random seed (sensor noise)",
        assign(&ServerConfig::sim_seed), [](const ServerConfig& c) { return json(c.sim_seed); }},
       {"sim", "initial_depth_m", "number", 0, 10, "depth at which the simulated vehicle starts",

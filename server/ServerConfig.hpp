@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "vehicle/control/AllocationStage.hpp"
 #include "vehicle/control/ControlLoopConfig.hpp"
 
 namespace scorpion::server {
@@ -27,6 +28,7 @@ struct ServerConfig {
   double sim_initial_depth_m = 2.0;
   std::array<double, 3> sim_current_ned{0, 0, 0};
   vehicle::control::ControlLoopConfig control{};
+  vehicle::control::AllocationStage::Config allocation{};
 };
 
 // Loads a JSON config file over the defaults. Throws std::runtime_error naming the file,

@@ -60,10 +60,7 @@ int allocate(const std::vector<std::string>& args, std::ostream& out, std::ostre
     w[k] = v;
   }
   vehicle::control::AllocationStage stage(vehicle::allocation::vectored_6dof_layout(), {});
-  vehicle::control::AllocationStage::Output o;
-  // A dry run from rest: a long dt so the slew limit does not bind.
-  stage.solve(w, 10.0, o);
-  const auto& r = stage.last();
+  const auto& r = stage.dry_run(w);
   out << std::fixed << std::setprecision(3);
   out << "thruster  thrust_n   pwm_us  current_a  saturated\n";
   for (int i = 0; i < r.thruster_count; ++i) {

@@ -152,3 +152,26 @@ test('garbage and oversized HTTP requests get a JSON error and the server goes o
   assert.match(big, /"code":"too_large"/);
   assert.equal((await call('GET', '/state')).status, 200);
 });
+
+test('POST /allocation/solve is a dry run: thrusts, PWM and current out, the vehicle does not move', async () => {
+  const before = (await call('GET', '/state')).json;
+  const r = await call('POST', '/allocation/solve', { body: { wrench: [40, 0, 0, 0, 0, 0] } });
+  assert.equal(r.status, 200, JSON.stringify(r.json));
+  assert.equal(r.json.thrusters.length, 8);
+  assert.ok(Math.abs(r.json.achieved[0] - 40) < 0.5, `achieved X ${r.json.achieved[0]}`);
+  for (const k of [1, 2, 3, 4, 5]) assert.ok(Math.abs(r.json.achieved[k]) < 0.5);
+  assert.equal(r.json.status, 'optimal');
+  for (const t of r.json.thrusters) assert.ok(t.pwm_us >= 1100 && t.pwm_us <= 1900);
+  // Far past what the thrusters can do: saturated, inside the current budget, same direction.
+  const big = await call('POST', '/allocation/solve', { body: { wrench: [500, 0, 0, 0, 0, 0] } });
+  assert.ok(big.json.total_current_a <= 120.0 + 1e-6);
+  assert.ok(big.json.achieved[0] > 50 && big.json.angle_deg < 2);
+  const after = (await call('GET', '/state')).json;
+  assert.equal(after.armed, before.armed);
+  let e = await call('POST', '/allocation/solve', { body: { wrench: [1, 2, 3] } });
+  assertError(e, 400, 'out_of_range');
+  assert.equal(e.json.error.field, 'wrench');
+  e = await call('POST', '/allocation/solve', { body: { wrench: [1, 'x', 0, 0, 0, 0] } });
+  assertError(e, 400, 'bad_type');
+  assert.equal(e.json.error.field, 'wrench[1]');
+});

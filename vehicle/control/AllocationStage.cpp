@@ -19,6 +19,12 @@ void AllocationStage::solve(const allocation::Wrench& demand, double dt, Output&
   out.achieved = last_.tau_achieved;
 }
 
+const allocation::AllocationResult& AllocationStage::dry_run(const allocation::Wrench& demand) {
+  allocator_.reset();
+  last_ = allocator_.allocate(demand, setup_.limits);
+  return last_;
+}
+
 void AllocationStage::neutral() {
   last_.thrust_n.setZero();
   last_.command_n.setZero();

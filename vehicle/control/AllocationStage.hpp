@@ -25,6 +25,9 @@ class AllocationStage {
   AllocationStage(const allocation::ThrusterLayout& layout, const Config& cfg);
 
   void solve(const allocation::Wrench& demand, double dt, Output& out);
+  // One allocation at the full limits, no slew window: what the vehicle would do from rest.
+  // For dry runs on an instance of their own (REST, the CLI), never the control loop's.
+  const allocation::AllocationResult& dry_run(const allocation::Wrench& demand);
   // Thrusters went neutral outside the allocator: the slew window starts from zero again.
   void neutral();
   [[nodiscard]] const allocation::Wrench& axis_capacity() const { return capacity_; }
