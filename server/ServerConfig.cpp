@@ -4,6 +4,8 @@
 #include <functional>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
+#include <utility>
 
 namespace scorpion::server {
 
@@ -23,54 +25,61 @@ struct Key {
   std::function<json(const ServerConfig&)> get;
 };
 
-template <typename T>
-std::function<std::string(const json&, ServerConfig&)> assign(T ServerConfig::*member) {
-  return [member](const json& v, ServerConfig& c) {
-    c.*member = v.get<T>();
-    return std::string();
-  };
+// A key that is one field of ServerConfig: ref is a generic lambda naming the field, so the
+// same expression serves the setter (non-const) and the getter (const).
+template <typename Ref>
+Key bound(const char* section, const char* name, const char* type, double min, double max,
+          const char* description, Ref ref) {
+  using T = std::decay_t<decltype(ref(std::declval<ServerConfig&>()))>;
+  return {section,
+          name,
+          type,
+          min,
+          max,
+          description,
+          [ref](const json& v, ServerConfig& c) {
+            ref(c) = v.get<T>();
+            return std::string();
+          },
+          [ref](const ServerConfig& c) { return json(ref(c)); }};
 }
 
 const std::vector<Key>& keys() {
   using vehicle::control::control_mode_from_string;
   static const std::vector<Key> k = {
-      {"server", "listen", "string", 0, 0,
-       "address to listen on (127.0.0.1 local only; 0.0.0.0 all interfaces)",
-       assign(&ServerConfig::listen), [](const ServerConfig& c) { return json(c.listen); }},
-      {"server", "port", "integer", 0, 65535, "HTTP port; 0 picks a free port and prints it",
-       assign(&ServerConfig::port), [](const ServerConfig& c) { return json(c.port); }},
-      {"server", "web_root", "string", 0, 0,
-       "folder of the browser console; empty = the built-in one", assign(&ServerConfig::web_root),
-       [](const ServerConfig& c) { return json(c.web_root); }},
-      {"server", "ws_idle_timeout_s", "number", 0.5, 60,
-       "a WebSocket client that answers no ping for this long is disconnected",
-       assign(&ServerConfig::ws_idle_timeout_s),
-       [](const ServerConfig& c) { return json(c.ws_idle_timeout_s); }},
-      {"server", "backend", "enum:sim", 0, 0, "vehicle backend: sim (the built-in simulator)",
-       assign(&ServerConfig::backend), [](const ServerConfig& c) { return json(c.backend); }},
-      {"telemetry", "rate_hz", "number", 1, 50,
-       "telemetry pushed to each WebSocket client, per second", assign(&ServerConfig::telemetry_hz),
-       [](const ServerConfig& c) { return json(c.telemetry_hz); }},
-      {"control", "rate_hz", "number", 50, 400, "control loop rate",
-       [](const json& v, ServerConfig& c) {
-         c.control.rate_hz = v.get<double>();
-         return std::string();
-       },
-       [](const ServerConfig& c) { return json(c.control.rate_hz); }},
-      {"control", "input_timeout_s", "number", 0.1, 3.0,
-       "pilot input older than this makes the vehicle neutral and raises an alert",
-       [](const json& v, ServerConfig& c) {
-         c.control.input_timeout_s = v.get<double>();
-         return std::string();
-       },
-       [](const ServerConfig& c) { return json(c.control.input_timeout_s); }},
-      {"control", "failsafe_disarm_s", "number", 0, 60,
-       "further stale-input time after which the vehicle disarms (0 = never)",
-       [](const json& v, ServerConfig& c) {
-         c.control.failsafe_disarm_s = v.get<double>();
-         return std::string();
-       },
-       [](const ServerConfig& c) { return json(c.control.failsafe_disarm_s); }},
+      bound(
+          "server", "listen", "string", 0, 0,
+          "address to listen on (127.0.0.1 local only; 0.0.0.0 all interfaces)",
+          [](auto& c) -> auto& { return c.listen; }),
+      bound(
+          "server", "port", "integer", 0, 65535, "HTTP port; 0 picks a free port and prints it",
+          [](auto& c) -> auto& { return c.port; }),
+      bound(
+          "server", "web_root", "string", 0, 0,
+          "folder of the browser console; empty = the built-in one",
+          [](auto& c) -> auto& { return c.web_root; }),
+      bound(
+          "server", "ws_idle_timeout_s", "number", 0.5, 60,
+          "a WebSocket client that answers no ping for this long is disconnected",
+          [](auto& c) -> auto& { return c.ws_idle_timeout_s; }),
+      bound(
+          "server", "backend", "enum:sim", 0, 0, "vehicle backend: sim (the built-in simulator)",
+          [](auto& c) -> auto& { return c.backend; }),
+      bound(
+          "telemetry", "rate_hz", "number", 1, 50,
+          "telemetry pushed to each WebSocket client, per second",
+          [](auto& c) -> auto& { return c.telemetry_hz; }),
+      bound(
+          "control", "rate_hz", "number", 50, 400, "control loop rate",
+          [](auto& c) -> auto& { return c.control.rate_hz; }),
+      bound(
+          "control", "input_timeout_s", "number", 0.1, 3.0,
+          "pilot input older than this makes the vehicle neutral and raises an alert",
+          [](auto& c) -> auto& { return c.control.input_timeout_s; }),
+      bound(
+          "control", "failsafe_disarm_s", "number", 0, 60,
+          "further stale-input time after which the vehicle disarms (0 = never)",
+          [](auto& c) -> auto& { return c.control.failsafe_disarm_s; }),
       {"control", "initial_mode", "enum:manual,stabilize,depth_hold", 0, 0, "mode at start-up",
        [](const json& v, ServerConfig& c) {
          const auto m = control_mode_from_string(v.get<std::string>());
@@ -79,50 +88,33 @@ const std::vector<Key>& keys() {
          return std::string();
        },
        [](const ServerConfig& c) { return json(std::string(to_string(c.control.initial_mode))); }},
-      {"control", "initial_gain", "number", 0.25, 1.0,
-       "stick gain at start-up (steps of 0.25 with the D-pad)",
-       [](const json& v, ServerConfig& c) {
-         c.control.initial_gain = v.get<double>();
-         return std::string();
-       },
-       [](const ServerConfig& c) { return json(c.control.initial_gain); }},
-      {"control", "dead_zone", "number", 0, 0.5, "stick dead zone (fraction of full deflection)",
-       [](const json& v, ServerConfig& c) {
-         c.control.mapping.dead_zone = v.get<double>();
-         return std::string();
-       },
-       [](const ServerConfig& c) { return json(c.control.mapping.dead_zone); }},
-      {"control", "expo", "number", 0, 1, "stick expo: 0 linear, 1 cubic",
-       [](const json& v, ServerConfig& c) {
-         c.control.mapping.expo = v.get<double>();
-         return std::string();
-       },
-       [](const ServerConfig& c) { return json(c.control.mapping.expo); }},
-      {"allocation", "current_budget_a", "number", 1, 500,
-       "total current all thrusters may draw together (the converters' limit)",
-       [](const json& v, ServerConfig& c) {
-         c.allocation.current_budget_a = v.get<double>();
-         return std::string();
-       },
-       [](const ServerConfig& c) { return json(c.allocation.current_budget_a); }},
-      {"allocation", "slew_n_per_s", "number", 10, 10000,
-       "how fast a thruster's command may change",
-       [](const json& v, ServerConfig& c) {
-         c.allocation.slew_n_per_s = v.get<double>();
-         return std::string();
-       },
-       [](const ServerConfig& c) { return json(c.allocation.slew_n_per_s); }},
-      {"sim", "seed", "integer", 0, 9.007199254740991e15, "simulator random seed (sensor noise)",
-       assign(&ServerConfig::sim_seed), [](const ServerConfig& c) { return json(c.sim_seed); }},
-      {"sim", "initial_depth_m", "number", 0, 10, "depth at which the simulated vehicle starts",
-       assign(&ServerConfig::sim_initial_depth_m),
-       [](const ServerConfig& c) { return json(c.sim_initial_depth_m); }},
-      {"sim", "current_ned", "vec3", -2, 2, "steady water current, m/s north, east, down",
-       [](const json& v, ServerConfig& c) {
-         for (std::size_t i = 0; i < 3; ++i) c.sim_current_ned[i] = v[i].get<double>();
-         return std::string();
-       },
-       [](const ServerConfig& c) { return json(c.sim_current_ned); }},
+      bound(
+          "control", "initial_gain", "number", 0.25, 1.0,
+          "stick gain at start-up (steps of 0.25 with the D-pad)",
+          [](auto& c) -> auto& { return c.control.initial_gain; }),
+      bound(
+          "control", "dead_zone", "number", 0, 0.5, "stick dead zone (fraction of full deflection)",
+          [](auto& c) -> auto& { return c.control.mapping.dead_zone; }),
+      bound(
+          "control", "expo", "number", 0, 1, "stick expo: 0 linear, 1 cubic",
+          [](auto& c) -> auto& { return c.control.mapping.expo; }),
+      bound(
+          "allocation", "current_budget_a", "number", 1, 500,
+          "total current all thrusters may draw together (the converters' limit)",
+          [](auto& c) -> auto& { return c.allocation.current_budget_a; }),
+      bound(
+          "allocation", "slew_n_per_s", "number", 10, 10000,
+          "how fast a thruster's command may change",
+          [](auto& c) -> auto& { return c.allocation.slew_n_per_s; }),
+      bound(
+          "sim", "seed", "integer", 0, 9.007199254740991e15, "simulator random seed (sensor noise)",
+          [](auto& c) -> auto& { return c.sim_seed; }),
+      bound(
+          "sim", "initial_depth_m", "number", 0, 10, "depth at which the simulated vehicle starts",
+          [](auto& c) -> auto& { return c.sim_initial_depth_m; }),
+      bound(
+          "sim", "current_ned", "vec3", -2, 2, "steady water current, m/s north, east, down",
+          [](auto& c) -> auto& { return c.sim_current_ned; }),
   };
   return k;
 }
