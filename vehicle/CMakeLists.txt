@@ -8,9 +8,11 @@ target_link_libraries(scorpion_vehicle PUBLIC Eigen3::Eigen Threads::Threads
 add_subdirectory(core)
 add_subdirectory(allocation)
 add_subdirectory(sim)
+add_subdirectory(nav)
 add_subdirectory(control)
 add_subdirectory(safety)
 add_subdirectory(backend)
 
 # The vision library (OpenCV, GStreamer) lives beside, not inside, scorpion_vehicle.
 add_subdirectory(vision)
+add_subdirectory(scenario)

@@ -1,4 +1,4 @@
-set(SCORPION_UNIT_LIBS scorpion_server scorpion_vision scorpion_vehicle scorpion_proto)
-foreach(area core allocation sim control safety backend proto server vision)
+set(SCORPION_UNIT_LIBS scorpion_server scorpion_scenario scorpion_vision scorpion_vehicle scorpion_proto)
+foreach(area core allocation sim nav control safety backend proto server vision scenario)
   add_subdirectory(${area})
 endforeach()

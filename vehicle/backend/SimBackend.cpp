@@ -1,6 +1,10 @@
 #include "vehicle/backend/SimBackend.hpp"
 
 #include <cmath>
+#include <stdexcept>
+
+#include "vehicle/core/Euler.hpp"
+#include "vehicle/sim/SensorProfiles.hpp"
 
 namespace scorpion::vehicle::backend {
 
@@ -21,10 +25,20 @@ sim::ThrusterModelConfig thruster_config_from(const sim::SimConfig& c) {
 }
 
 sim::SensorConfig sensor_config_from(const sim::SimConfig& c) {
-  sim::SensorConfig s;
-  s.seed = c.seed;
-  s.position_source = c.position_source;
+  sim::SensorConfig s = sim::sensor_profile(c.sensor_profile, c.seed);
+  s.usbl_bias_ned = {c.usbl_bias_ned[0], c.usbl_bias_ned[1], c.usbl_bias_ned[2]};
   return s;
+}
+
+sim::CurrentConfig current_config_from(const sim::SimConfig& c) {
+  sim::CurrentConfig k;
+  k.steady_ned = {c.current_ned[0], c.current_ned[1], c.current_ned[2]};
+  k.gust_sigma_m_s = c.gust_sigma_m_s;
+  k.gust_time_s = c.gust_time_s;
+  k.gust_clip_m_s = c.gust_clip_m_s;
+  // Its own stream, so that the gusts do not change when a sensor is added.
+  k.seed = c.seed ^ 0x9e3779b97f4a7c15ULL;
+  return k;
 }
 
 }  // namespace
@@ -40,6 +54,7 @@ SimBackend::SimBackend(const sim::SimConfig& config, const core::Clock& clock,
       clock_(clock),
       physics_(sim::HydroParams::preset(config_.hydro_preset), layout, environment_from(config_)),
       thrusters_(layout, thruster_config_from(config_)),
+      current_(current_config_from(config_)),
       sensors_(sensor_config_from(config_)),
       thruster_count_(layout.size()),
       step_ns_(config_.step_ns()),
@@ -47,12 +62,15 @@ SimBackend::SimBackend(const sim::SimConfig& config, const core::Clock& clock,
       command_(allocation::ThrustVector::Zero(layout.size())) {
   sim::BodyState s;
   s.position_ned = {0, 0, config_.initial_depth_m};
+  const auto q = core::quaternion_from_euler_zyx(0, 0, config_.initial_heading_rad);
+  s.attitude = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
   physics_.reset(s);
+  physics_.set_current_ned(current_.current_ned());
 }
 
 BackendCapabilities SimBackend::capabilities() const {
   return {.per_thruster_outputs = true,
-          .has_position = config_.position_source,
+          .has_position = sensors_.config().dvl || sensors_.config().usbl,
           .thruster_count = thruster_count_};
 }
 
@@ -107,7 +125,17 @@ std::error_code SimBackend::set_current_ned(const Eigen::Vector3d& current) {
   if (!current.allFinite() || current.cwiseAbs().maxCoeff() > 3) {
     return std::make_error_code(std::errc::invalid_argument);
   }
-  physics_.set_current_ned(current);
+  current_.set_steady_ned(current);
+  physics_.set_current_ned(current_.current_ned());
+  return {};
+}
+
+std::error_code SimBackend::set_gusts(double sigma_m_s, double time_s, double clip_m_s) {
+  try {
+    current_.set_gusts(sigma_m_s, time_s, clip_m_s);
+  } catch (const std::invalid_argument&) {
+    return std::make_error_code(std::errc::invalid_argument);
+  }
   return {};
 }
 
@@ -119,6 +147,10 @@ core::VehicleState SimBackend::read(std::int64_t now_mono_ns) {
   // Whole steps only: the state lags now by less than one step, and the remainder is
   // carried to the next read, so the physics never depends on how often we are read.
   while (physics_t_ns_ + step_ns_ <= now_mono_ns) {
+    // The current changes on the physics step; its NED acceleration is left out of the
+    // hull's equations (RigidBodySim takes the current as steady within a step).
+    current_.step(step_s_);
+    physics_.set_current_ned(current_.current_ned());
     thrusters_.step(step_s_);
     physics_.set_thrusts(thrusters_.delivered());
     physics_.step(step_s_);

@@ -10,6 +10,7 @@
 #include "vehicle/backend/VehicleBackend.hpp"
 #include "vehicle/core/Clock.hpp"
 #include "vehicle/core/LatestValue.hpp"
+#include "vehicle/sim/CurrentModel.hpp"
 #include "vehicle/sim/RigidBodySim.hpp"
 #include "vehicle/sim/SensorModel.hpp"
 #include "vehicle/sim/SimConfig.hpp"
@@ -18,7 +19,8 @@
 
 namespace scorpion::vehicle::backend {
 
-// The built-in simulator as a backend: 6-DoF physics, T200 thruster model, simulated sensors.
+// The built-in simulator as a backend: 6-DoF physics, T200 thruster model, water current with
+// gusts (advanced on the physics step), simulated sensors of a named profile.
 // read(now) advances the physics in fixed steps (SimConfig::step_s) up to now, so the
 // physics does not depend on the control rate; the first read only sets the time origin.
 //
@@ -57,9 +59,20 @@ class SimBackend final : public VehicleBackend {
   }
 
   // Steady water current in NED, m/s; std::errc::invalid_argument unless finite and within
-  // 3 m/s per component.
+  // 3 m/s per component. The gusts carry on on top of it.
   std::error_code set_current_ned(const Eigen::Vector3d& current);
+  // Gust statistics; std::errc::invalid_argument outside the CurrentConfig ranges.
+  std::error_code set_gusts(double sigma_m_s, double time_s, double clip_m_s);
+  [[nodiscard]] Eigen::Vector3d current_ned() const { return current_.current_ned(); }
   void set_leak(bool leak) { sensors_.set_leak(leak); }
+  // The simulated hardware failing (not the pilot's disable, which is the allocator's): a
+  // dead thruster delivers 0. False when i is not a thruster.
+  bool set_thruster_failed(int i, bool failed) { return thrusters_.set_failed(i, failed); }
+  // A position sensor dying or coming back (DVL bottom lock lost, USBL link down).
+  void set_dvl_working(bool working) { sensors_.set_dvl_working(working); }
+  void set_usbl_working(bool working) { sensors_.set_usbl_working(working); }
+  void set_usbl_bias_ned(const Eigen::Vector3d& bias) { sensors_.set_usbl_bias_ned(bias); }
+  [[nodiscard]] const sim::SensorModel& sensors() const { return sensors_; }
   // The true pose after each read(), readable from any thread (the synthetic cameras).
   [[nodiscard]] const core::LatestValue<sim::TruthPose>& truth_pose() const { return pose_; }
 
@@ -74,6 +87,7 @@ class SimBackend final : public VehicleBackend {
   const core::Clock& clock_;
   sim::RigidBodySim physics_;
   sim::ThrusterModel thrusters_;
+  sim::CurrentModel current_;
   sim::SensorModel sensors_;
   int thruster_count_;
   std::int64_t step_ns_;

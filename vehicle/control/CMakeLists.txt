@@ -1,1 +1,1 @@
-target_sources(scorpion_vehicle PRIVATE StickShaper.cpp InputMapping.cpp Pid.cpp ControlMode.cpp ModeController.cpp ControlLoop.cpp AllocationStage.cpp)
+target_sources(scorpion_vehicle PRIVATE StickShaper.cpp InputMapping.cpp Pid.cpp ControlMode.cpp ModeController.cpp StationKeeper.cpp ControlLoop.cpp AllocationStage.cpp)

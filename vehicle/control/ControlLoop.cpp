@@ -15,6 +15,7 @@ ControlLoop::ControlLoop(const ControlLoopConfig& cfg, core::Clock& clock,
       mapping_(cfg.mapping),
       modes_(cfg.gains),
       watchdog_(cfg.input_timeout_s, cfg.failsafe_disarm_s),
+      nav_(cfg.nav),
       mode_(cfg.initial_mode),
       gain_(cfg.initial_gain) {}
 
@@ -102,7 +103,7 @@ void ControlLoop::arm(std::uint64_t id, std::int64_t now) {
     return;
   }
   armed_ = true;
-  modes_.capture(last_state_, mode_);
+  modes_.capture(last_state_, nav_.estimate(), mode_);
   if (watchdog_.stale(now)) input_ = PilotInput{};  // no live input: start from centred sticks
   emit(K::kStateChanged, 0, true, safety::AlertSeverity::kInfo, "armed", "armed");
   emit(K::kCommandResult, id, true, safety::AlertSeverity::kInfo, "ok", "armed");
@@ -120,10 +121,16 @@ void ControlLoop::disarm(std::uint64_t id, std::string_view why) {
 
 void ControlLoop::set_mode(ControlMode m, std::uint64_t id) {
   using K = ControlEvent::Kind;
+  if (m == ControlMode::kStationKeep && m != mode_ && !nav_.estimate().position_valid) {
+    emit(K::kCommandResult, id, false, safety::AlertSeverity::kWarning, "no_position",
+         "station keeping refused: no valid position estimate (no DVL/USBL fitted, or it "
+         "stopped reporting); use depth_hold, or check the position sensors");
+    return;
+  }
   if (m != mode_) {
     mode_ = m;
     // Holds start from where the vehicle is, so the switch does not kick.
-    if (have_state_) modes_.capture(last_state_, mode_);
+    if (have_state_) modes_.capture(last_state_, nav_.estimate(), mode_);
     emit(K::kStateChanged, 0, true, safety::AlertSeverity::kInfo, "mode", to_string(m));
   }
   emit(K::kCommandResult, id, true, safety::AlertSeverity::kInfo, "ok", to_string(m));
@@ -137,7 +144,7 @@ void ControlLoop::apply_input(const PilotInput& in) {
   const bool was_stale = watchdog_.stale(in.t_rx_mono_ns);
   input_ = in;
   watchdog_.fed(in.t_rx_mono_ns);
-  if (was_stale && armed_ && have_state_) modes_.capture(last_state_, mode_);
+  if (was_stale && armed_ && have_state_) modes_.capture(last_state_, nav_.estimate(), mode_);
   for (int i = 0; i < n; ++i) {
     switch (actions[static_cast<std::size_t>(i)]) {
       case ButtonAction::kArm:
@@ -219,6 +226,31 @@ void ControlLoop::set_thruster_enabled(int thruster, bool enabled, std::uint64_t
   emit(K::kStateChanged, 0, true, safety::AlertSeverity::kInfo, "thrusters", "changed");
 }
 
+void ControlLoop::navigate(core::VehicleState& s) {
+  const Eigen::Quaterniond q(s.attitude_wxyz[0], s.attitude_wxyz[1], s.attitude_wxyz[2],
+                             s.attitude_wxyz[3]);
+  // The force planned last cycle (zero while neutral) drives the velocity predictor.
+  const Eigen::Vector3d f_ned = q * result_.achieved.head<3>();
+  const nav::NavEstimate& e = nav_.update(s, {f_ned.x(), f_ned.y()});
+  s.position_ned = e.position_ned;
+  s.position_valid = e.position_valid;
+  s.velocity_valid = e.velocity_valid;
+  const Eigen::Vector3d v_body =
+      q.conjugate() * Eigen::Vector3d(e.velocity_ned[0], e.velocity_ned[1], e.velocity_ned[2]);
+  for (int k = 0; k < 3; ++k) s.velocity_body[static_cast<std::size_t>(k)] = v_body[k];
+}
+
+void ControlLoop::check_position_source() {
+  using K = ControlEvent::Kind;
+  if (mode_ != ControlMode::kStationKeep || nav_.estimate().position_valid) return;
+  mode_ = ControlMode::kDepthHold;
+  modes_.capture(last_state_, nav_.estimate(), mode_);
+  emit(K::kAlert, 0, true, safety::AlertSeverity::kWarning, "position_lost",
+       "station keeping lost its position source (DVL/USBL silent): now in depth hold; the "
+       "vehicle drifts with the current, take over or check the position sensors");
+  emit(K::kStateChanged, 0, true, safety::AlertSeverity::kInfo, "mode", to_string(mode_));
+}
+
 void ControlLoop::step() {
   using K = ControlEvent::Kind;
   const std::int64_t now = clock_.now_mono_ns();
@@ -230,9 +262,11 @@ void ControlLoop::step() {
 
   commands_.try_drain([&](const ControlCommand& c) { apply(c, now); });
 
-  const core::VehicleState s = backend_.read(now);
+  core::VehicleState s = backend_.read(now);
+  navigate(s);
   last_state_ = s;
   have_state_ = true;
+  check_position_source();
 
   const bool stale = watchdog_.stale(now);
   if (stale != stale_) {
@@ -258,7 +292,7 @@ void ControlLoop::step() {
   cmd.t_mono_ns = now;
   cmd.thruster_count = s.thruster_count;
   if (armed_ && !stale) {
-    demand = modes_.compute(mode_, mapping_.demand(input_), gain_, cap, s, dt);
+    demand = modes_.compute(mode_, mapping_.demand(input_), gain_, cap, s, nav_.estimate(), dt);
     allocator_.solve(demand, dt, result_);
     modes_.back_calculate(result_.achieved, dt);
     cmd.neutral = false;
@@ -302,6 +336,10 @@ void ControlLoop::step() {
   snap_.depth_setpoint_m = sp.depth_m;
   snap_.heading_held = sp.heading_held;
   snap_.heading_setpoint_rad = sp.heading_rad;
+  snap_.position_held = sp.position_held && mode_ == ControlMode::kStationKeep;
+  snap_.north_setpoint_m = sp.north_m;
+  snap_.east_setpoint_m = sp.east_m;
+  snap_.nav_sigma_m = nav_.estimate().horizontal_sigma_m;
   snap_.loop_period_s = dt;
   snapshot_.publish(snap_);
 }

@@ -14,6 +14,7 @@
 #include "vehicle/core/CommandQueue.hpp"
 #include "vehicle/core/EventRing.hpp"
 #include "vehicle/core/LatestValue.hpp"
+#include "vehicle/nav/NavEstimator.hpp"
 #include "vehicle/safety/InputWatchdog.hpp"
 
 namespace scorpion::vehicle::control {
@@ -42,6 +43,9 @@ class ControlLoop {
   [[nodiscard]] const core::LatestValue<ControlSnapshot>& snapshots() const { return snapshot_; }
   [[nodiscard]] const Events& events() const { return events_; }
   [[nodiscard]] const ControlLoopConfig& config() const { return cfg_; }
+  // The navigation estimate of the last step: for whoever steps the loop on its own thread
+  // (the scenario runner); other threads read the snapshot.
+  [[nodiscard]] const nav::NavEstimate& navigation() const { return nav_.estimate(); }
 
  private:
   void apply(const ControlCommand& cmd, std::int64_t now);
@@ -55,6 +59,11 @@ class ControlLoop {
   void emit(ControlEvent::Kind kind, std::uint64_t id, bool ok, safety::AlertSeverity sev,
             std::string_view code, std::string_view message);
   void run();
+  // Navigation: runs the estimator on this cycle's sensors and puts its position and
+  // velocity into the state the modes see (the sensors never give position themselves).
+  void navigate(core::VehicleState& s);
+  // Station keeping without a valid position falls back to depth hold, with an alert.
+  void check_position_source();
 
   ControlLoopConfig cfg_;
   core::Clock& clock_;
@@ -63,6 +72,7 @@ class ControlLoop {
   InputMapping mapping_;
   ModeController modes_;
   safety::InputWatchdog watchdog_;
+  nav::NavEstimator nav_;
 
   core::CommandQueue<ControlCommand, 64> commands_;
   core::LatestValue<ControlSnapshot> snapshot_;

@@ -3,6 +3,7 @@
 #include "vehicle/control/ControlMode.hpp"
 #include "vehicle/control/InputMapping.hpp"
 #include "vehicle/control/ModeController.hpp"
+#include "vehicle/nav/NavEstimator.hpp"
 
 namespace scorpion::vehicle::control {
 
@@ -14,6 +15,7 @@ struct ControlLoopConfig {
   double initial_gain = 0.5;  // 0.25-1.0 in steps of 0.25
   InputMappingConfig mapping{};
   ModeGains gains{};
+  nav::NavConfig nav{};
 };
 
 }  // namespace scorpion::vehicle::control

@@ -10,6 +10,8 @@ std::string_view to_string(ControlMode m) {
       return "stabilize";
     case ControlMode::kDepthHold:
       return "depth_hold";
+    case ControlMode::kStationKeep:
+      return "station_keep";
   }
   return "manual";
 }
@@ -18,6 +20,7 @@ std::optional<ControlMode> control_mode_from_string(std::string_view s) {
   if (s == "manual") return ControlMode::kManual;
   if (s == "stabilize") return ControlMode::kStabilize;
   if (s == "depth_hold") return ControlMode::kDepthHold;
+  if (s == "station_keep") return ControlMode::kStationKeep;
   return std::nullopt;
 }
 

@@ -29,6 +29,10 @@ struct ControlSnapshot {
   double depth_setpoint_m = 0;
   bool heading_held = false;
   double heading_setpoint_rad = 0;
+  bool position_held = false;  // station keeping: the NED setpoint below
+  double north_setpoint_m = 0;
+  double east_setpoint_m = 0;
+  double nav_sigma_m = 0;  // 1-sigma horizontal uncertainty of state.position_ned
   double loop_period_s = 0;
 };
 

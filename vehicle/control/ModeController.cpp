@@ -1,6 +1,5 @@
 #include "vehicle/control/ModeController.hpp"
 
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 
@@ -19,18 +18,37 @@ void ModeController::reset_gains() {
   roll_.set_gains(g_.roll);
   pitch_.set_gains(g_.pitch);
   yaw_rate_.set_gains(g_.yaw_rate);
+  station_.set_gains(g_.station);
 }
 
-void ModeController::capture(const core::VehicleState& s, ControlMode mode) {
+void ModeController::capture(const core::VehicleState& s, const nav::NavEstimate& nav,
+                             ControlMode mode) {
   const auto e = core::euler_zyx_from_quaternion(s.attitude_wxyz);
+  const ControlMode from = last_mode_;
+  const bool was = have_output_;
   sp_.depth_m = s.depth_m;
-  sp_.depth_held = mode == ControlMode::kDepthHold;
+  sp_.depth_held = holds_depth(mode);
   sp_.heading_rad = e[2];
-  sp_.heading_held = mode != ControlMode::kManual;
-  depth_.reset();
-  roll_.reset();
-  pitch_.reset();
-  yaw_rate_.reset();
+  sp_.heading_held = levels(mode);
+  sp_.position_held = mode == ControlMode::kStationKeep;
+  // A loop that ran before the switch keeps its integrator; one that starts takes the
+  // wrench already applied on its axis, so that it starts where the vehicle already is.
+  if (!(was && levels(from))) {
+    roll_.reset(was ? last_w_[3] : 0.0);
+    pitch_.reset(was ? last_w_[4] : 0.0);
+    yaw_rate_.reset(was ? last_w_[5] : 0.0);
+  }
+  const Eigen::Vector3d f_ned = quat(s) * Eigen::Vector3d(last_w_[0], last_w_[1], last_w_[2]);
+  if (!(was && holds_depth(from))) depth_.reset(was ? f_ned.z() : 0.0);
+  if (mode == ControlMode::kStationKeep && !(was && from == ControlMode::kStationKeep)) {
+    station_.capture(nav, was ? Eigen::Vector2d(f_ned.x(), f_ned.y()) : Eigen::Vector2d::Zero());
+  }
+  if (mode == ControlMode::kStationKeep) {
+    sp_.north_m = station_.setpoint_ne().x();
+    sp_.east_m = station_.setpoint_ne().y();
+  }
+  // Whatever still differs fades out from the first cycle of the new mode.
+  fade_pending_ = was;
 }
 
 void ModeController::clear() {
@@ -39,84 +57,129 @@ void ModeController::clear() {
   roll_.reset();
   pitch_.reset();
   yaw_rate_.reset();
+  station_ = StationKeeper(g_.station);
   depth_force_ned_ = 0;
+  have_output_ = false;
+  last_w_.setZero();
+  fade_pending_ = false;
+  fade_ = 0;
+  fade_delta_.setZero();
+  fade_part_.setZero();
 }
 
-allocation::Wrench ModeController::compute(ControlMode mode, const StickDemand& d, double gain,
-                                           const allocation::Wrench& cap,
-                                           const core::VehicleState& s, double dt) {
-  allocation::Wrench w = allocation::Wrench::Zero();
-  // Translation straight from the sticks in every mode (station keeping is its own issue).
-  w[0] = gain * d.surge * cap[0];
-  w[1] = gain * d.sway * cap[1];
-  depth_active_ = roll_active_ = yaw_active_ = false;
-  if (mode == ControlMode::kManual) {
-    w[2] = gain * d.heave * cap[2];
-    w[5] = gain * d.yaw * cap[5];
-    return w;
-  }
-
-  const auto e = core::euler_zyx_from_quaternion(s.attitude_wxyz);
-  const double p = s.rates_body[0], q = s.rates_body[1], r = s.rates_body[2];
-  // Level: roll and pitch to zero, derivative on the measured body rates.
-  roll_active_ = true;
-  w[3] = roll_.update(-e[0], p, dt);
-  w[4] = pitch_.update(-e[1], q, dt);
-
-  // Yaw: the stick commands a rate; released, the heading is captured and held.
-  yaw_active_ = true;
-  double rate_sp = 0;
-  if (d.yaw != 0.0) {
-    rate_sp = gain * d.yaw * g_.max_yaw_rate;
-    sp_.heading_held = false;
-  } else {
-    if (!sp_.heading_held && std::abs(r) < 0.05) {
-      sp_.heading_rad = e[2];
-      sp_.heading_held = true;
-    }
-    if (sp_.heading_held) {
-      rate_sp = std::clamp(g_.heading_kp * core::wrap_pi(sp_.heading_rad - e[2]), -g_.max_yaw_rate,
-                           g_.max_yaw_rate);
-    }
-  }
-  w[5] = yaw_rate_.update(rate_sp - r, 0.0, dt);
-
-  if (mode == ControlMode::kStabilize) {
-    w[2] = gain * d.heave * cap[2];
-    return w;
-  }
-
-  // Depth hold: the heave stick moves the setpoint, kept near the vehicle so it cannot run away.
+void ModeController::depth_loop(const StickDemand& d, double gain, const core::VehicleState& s,
+                                const nav::NavEstimate& nav, double dt) {
+  // The heave stick moves the setpoint, kept near the vehicle so it cannot run away.
   depth_active_ = true;
-  const Eigen::Quaterniond att = quat(s);
-  const Eigen::Vector3d v_ned =
-      att * Eigen::Vector3d(s.velocity_body[0], s.velocity_body[1], s.velocity_body[2]);
+  const double rate = nav.depth_rate_m_s;
   if (d.heave != 0.0) {
     sp_.depth_m = std::clamp(sp_.depth_m + gain * d.heave * g_.max_depth_rate * dt, s.depth_m - 0.5,
                              s.depth_m + 0.5);
     sp_.depth_held = false;
-  } else if (!sp_.depth_held && std::abs(v_ned.z()) < g_.depth_capture_speed) {
+  } else if (!sp_.depth_held && std::abs(rate) < g_.depth_capture_speed) {
     sp_.depth_m = s.depth_m;
     sp_.depth_held = true;
   }
-  depth_force_ned_ = depth_.update(sp_.depth_m - s.depth_m, v_ned.z(), dt);
-  // The depth force acts along world z; express it in the body frame.
-  const Eigen::Vector3d f_body = att.conjugate() * Eigen::Vector3d(0, 0, depth_force_ned_);
-  w[0] += f_body.x();
-  w[1] += f_body.y();
-  w[2] = f_body.z();
+  depth_force_ned_ = depth_.update(sp_.depth_m - s.depth_m, rate, dt);
+}
+
+allocation::Wrench ModeController::compute(ControlMode mode, const StickDemand& d, double gain,
+                                           const allocation::Wrench& cap,
+                                           const core::VehicleState& s, const nav::NavEstimate& nav,
+                                           double dt) {
+  allocation::Wrench w = allocation::Wrench::Zero();
+  depth_active_ = roll_active_ = yaw_active_ = station_active_ = false;
+  att_ = quat(s);
+  if (mode == ControlMode::kManual) {
+    w[0] = gain * d.surge * cap[0];
+    w[1] = gain * d.sway * cap[1];
+    w[2] = gain * d.heave * cap[2];
+    w[5] = gain * d.yaw * cap[5];
+  } else {
+    const auto e = core::euler_zyx_from_quaternion(s.attitude_wxyz);
+    const double p = s.rates_body[0], q = s.rates_body[1], r = s.rates_body[2];
+    // Level: roll and pitch to zero, derivative on the measured body rates.
+    roll_active_ = true;
+    w[3] = roll_.update(-e[0], p, dt);
+    w[4] = pitch_.update(-e[1], q, dt);
+
+    // Yaw: the stick commands a rate; released, the heading is captured and held.
+    yaw_active_ = true;
+    double rate_sp = 0;
+    if (d.yaw != 0.0) {
+      rate_sp = gain * d.yaw * g_.max_yaw_rate;
+      sp_.heading_held = false;
+    } else {
+      if (!sp_.heading_held && std::abs(r) < 0.05) {
+        sp_.heading_rad = e[2];
+        sp_.heading_held = true;
+      }
+      if (sp_.heading_held) {
+        rate_sp = std::clamp(g_.heading_kp * core::wrap_pi(sp_.heading_rad - e[2]),
+                             -g_.max_yaw_rate, g_.max_yaw_rate);
+      }
+    }
+    w[5] = yaw_rate_.update(rate_sp - r, 0.0, dt);
+
+    if (mode == ControlMode::kStabilize) {
+      w[0] = gain * d.surge * cap[0];
+      w[1] = gain * d.sway * cap[1];
+      w[2] = gain * d.heave * cap[2];
+    } else {
+      depth_loop(d, gain, s, nav, dt);
+      Eigen::Vector3d f_ned(0, 0, depth_force_ned_);
+      Eigen::Vector3d f_stick = Eigen::Vector3d::Zero();
+      if (mode == ControlMode::kStationKeep) {
+        station_active_ = true;
+        const Eigen::Vector2d pilot(gain * d.surge * g_.station.pilot_speed_m_s,
+                                    gain * d.sway * g_.station.pilot_speed_m_s);
+        const Eigen::Vector2d f = station_.compute(nav, pilot, e[2], dt);
+        f_ned.x() = f.x();
+        f_ned.y() = f.y();
+        sp_.position_held = true;
+        sp_.north_m = station_.setpoint_ne().x();
+        sp_.east_m = station_.setpoint_ne().y();
+      } else {
+        f_stick = {gain * d.surge * cap[0], gain * d.sway * cap[1], 0};
+      }
+      // The held forces act along world axes; express them in the body frame.
+      const Eigen::Vector3d f_body = att_.conjugate() * f_ned + f_stick;
+      w[0] = f_body.x();
+      w[1] = f_body.y();
+      w[2] = f_body.z();
+    }
+  }
+
+  if (fade_pending_) {
+    fade_pending_ = false;
+    fade_delta_ = last_w_ - w;
+    fade_ = 1;
+  }
+  fade_part_.setZero();
+  if (fade_ > 0) {
+    fade_part_ = fade_ * fade_delta_;
+    fade_ = g_.transition_s > 0 ? std::max(0.0, fade_ - dt / g_.transition_s) : 0.0;
+  }
+  w += fade_part_;
+  last_w_ = w;
+  last_mode_ = mode;
+  have_output_ = true;
   return w;
 }
 
-void ModeController::back_calculate(const allocation::Wrench& achieved, double dt) {
+void ModeController::back_calculate(const allocation::Wrench& achieved_total, double dt) {
+  // The loops answer for their own part of the wrench, not for the fading remainder.
+  const allocation::Wrench achieved = achieved_total - fade_part_;
   if (roll_active_) {
     roll_.back_calculate(achieved[3], dt);
     pitch_.back_calculate(achieved[4], dt);
   }
   if (yaw_active_) yaw_rate_.back_calculate(achieved[5], dt);
-  // The depth loop's output is a world-z force; its achieved part is close to the body z part
-  // at the small attitudes stabilisation keeps, which is all the anti-windup needs.
-  if (depth_active_) depth_.back_calculate(achieved[2], dt);
+  if (!depth_active_) return;
+  // The held forces are world-axis forces: compare them with the achieved force in NED.
+  const Eigen::Vector3d f_ned = att_ * Eigen::Vector3d(achieved[0], achieved[1], achieved[2]);
+  depth_.back_calculate(f_ned.z(), dt);
+  if (station_active_) station_.back_calculate({f_ned.x(), f_ned.y()}, dt);
 }
 
 }  // namespace scorpion::vehicle::control

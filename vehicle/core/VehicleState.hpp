@@ -12,11 +12,22 @@ inline constexpr int kMaxThrusters = 12;
 struct VehicleState {
   std::int64_t t_mono_ns = 0;  // when the sample was taken, not when it was published
   std::int64_t t_utc_us = 0;
+  // Position and velocity as the navigation estimator (vehicle/nav) knows them: a backend
+  // leaves them invalid and the control loop fills them in; sensors report below.
   std::array<double, 3> position_ned{};  // m; valid only when position_valid
   bool position_valid = false;
   std::array<double, 4> attitude_wxyz{1, 0, 0, 0};  // rotation body FRD -> world NED
   std::array<double, 3> velocity_body{};            // u, v, w in m/s
   bool velocity_valid = false;
+  // DVL: velocity over ground in the body frame, stamped with when it was measured (it
+  // arrives later, by the DVL's latency); dvl_valid is false without a DVL or bottom lock.
+  std::array<double, 3> dvl_velocity_body{};
+  bool dvl_valid = false;
+  std::int64_t dvl_t_mono_ns = 0;
+  // USBL: a position fix in world NED, stamped with when the vehicle was there.
+  std::array<double, 3> usbl_position_ned{};
+  bool usbl_valid = false;
+  std::int64_t usbl_t_mono_ns = 0;
   std::array<double, 3> rates_body{};  // p, q, r in rad/s
   double depth_m = 0;                  // positive down, from the depth sensor
   double internal_pressure_pa = 101325;

@@ -1,2 +1,3 @@
 target_sources(scorpion_vehicle PRIVATE HydroParams.cpp RigidBodySim.cpp ThrusterModel.cpp
-                                        SensorModel.cpp SimConfig.cpp)
+                                        SensorModel.cpp SensorProfiles.cpp CurrentModel.cpp
+                                        SimConfig.cpp)

@@ -3,7 +3,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "vehicle/sim/CurrentModel.hpp"
 #include "vehicle/sim/HydroParams.hpp"
+#include "vehicle/sim/SensorProfiles.hpp"
 
 namespace scorpion::vehicle::sim {
 
@@ -38,6 +40,28 @@ void SimConfig::validate() const {
     const double c = current_ned[static_cast<std::size_t>(i)];
     require(std::isfinite(c) && std::abs(c) <= 3, "current_ned[" + std::to_string(i) + "]", c,
             "-3 to 3 m/s");
+  }
+  require(std::isfinite(initial_heading_rad) && std::abs(initial_heading_rad) <= 7,
+          "initial_heading_rad", initial_heading_rad, "-7 to 7 rad");
+  CurrentConfig gusts;
+  gusts.gust_sigma_m_s = gust_sigma_m_s;
+  gusts.gust_time_s = gust_time_s;
+  gusts.gust_clip_m_s = gust_clip_m_s;
+  gusts.validate();
+  bool profile_known = false;
+  std::string profiles;
+  for (const auto& n : sensor_profile_names()) {
+    profile_known = profile_known || n == sensor_profile;
+    profiles += (profiles.empty() ? "" : ", ") + n;
+  }
+  if (!profile_known) {
+    throw std::invalid_argument("simulator config: sensor_profile = '" + sensor_profile +
+                                "' is not allowed (one of: " + profiles + ")");
+  }
+  for (int i = 0; i < 3; ++i) {
+    const double b = usbl_bias_ned[static_cast<std::size_t>(i)];
+    require(std::isfinite(b) && std::abs(b) <= 10, "usbl_bias_ned[" + std::to_string(i) + "]", b,
+            "-10 to 10 m");
   }
   require(bus_voltage_v >= 10 && bus_voltage_v <= 20, "bus_voltage_v", bus_voltage_v,
           "10 to 20 V, the range of the T200 tables");

@@ -10,14 +10,20 @@ namespace scorpion::vehicle::sim {
 // SimBackend, as mavlink-router keeps endpoint configuration apart from endpoints).
 struct SimConfig {
   std::string hydro_preset = "von_benzon_2022";  // see HydroParams::preset_names()
-  std::uint64_t seed = 1;                        // sensor noise; same seed -> same run
+  std::uint64_t seed = 1;                        // sensor noise and gusts; same seed -> same run
   double initial_depth_m = 1.0;                  // CO depth at start, level, at rest
-  std::array<double, 3> current_ned{0, 0, 0};    // steady water current, m/s
-  double bus_voltage_v = 12.0;                   // supply behind the source resistance
+  double initial_heading_rad = 0;
+  std::array<double, 3> current_ned{0, 0, 0};  // steady water current, m/s
+  // Gusts on north and east: first-order Gauss-Markov, clipped (0 sigma = none).
+  double gust_sigma_m_s = 0;
+  double gust_time_s = 5;
+  double gust_clip_m_s = 0.1;
+  double bus_voltage_v = 12.0;  // supply behind the source resistance
   double source_resistance_ohm = 0.02;
   double step_s = 0.001;  // physics step, independent of the control rate
   double seabed_depth_m = 30;
-  bool position_source = true;  // report position/velocity (simulator truth with noise)
+  std::string sensor_profile = "dvl";            // see sensor_profile_names()
+  std::array<double, 3> usbl_bias_ned{0, 0, 0};  // m, a fixed USBL calibration error
 
   // Throws std::invalid_argument naming the field, the value and what is allowed.
   void validate() const;

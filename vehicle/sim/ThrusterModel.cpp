@@ -41,7 +41,7 @@ ThrusterModel::ThrusterModel(const allocation::ThrusterLayout& layout,
     : config_(config), bus_voltage_v_(config.supply_voltage_v) {
   layout.validate();
   config_.validate();
-  for (const auto& t : layout.thrusters) thrusters_.push_back({t.reversed, t.enabled});
+  for (const auto& t : layout.thrusters) thrusters_.push_back({t.reversed, t.enabled, false});
   for (int k = 0; k <= kTableSteps; ++k) {
     const double v = kTableMinV + (kTableMaxV - kTableMinV) * k / kTableSteps;
     Sample s{allocation::T200Table::at_voltage(v), 0, 0, 0, 0};
@@ -87,7 +87,7 @@ double ThrusterModel::shape(double prop_n, const Bracket& b) {
 
 double ThrusterModel::positive_limit_n(int i) const {
   const auto& m = thrusters_[static_cast<std::size_t>(i)];
-  if (!m.enabled) return 0;
+  if (!m.running()) return 0;
   const Bracket b = bracket(bus_voltage_v_);
   return m.reversed ? lerp(b.lo->max_reverse_n, b.hi->max_reverse_n, b.w)
                     : lerp(b.lo->max_forward_n, b.hi->max_forward_n, b.w);
@@ -95,7 +95,7 @@ double ThrusterModel::positive_limit_n(int i) const {
 
 double ThrusterModel::negative_limit_n(int i) const {
   const auto& m = thrusters_[static_cast<std::size_t>(i)];
-  if (!m.enabled) return 0;
+  if (!m.running()) return 0;
   const Bracket b = bracket(bus_voltage_v_);
   return m.reversed ? lerp(b.lo->max_forward_n, b.hi->max_forward_n, b.w)
                     : lerp(b.lo->max_reverse_n, b.hi->max_reverse_n, b.w);
@@ -103,7 +103,7 @@ double ThrusterModel::negative_limit_n(int i) const {
 
 double ThrusterModel::current_a(int i, double f, double v) const {
   const auto& m = thrusters_[static_cast<std::size_t>(i)];
-  if (!m.enabled || f == 0) return 0;
+  if (!m.running() || f == 0) return 0;
   const double prop = m.reversed ? -f : f;
   const Bracket b = bracket(v);
   return lerp(b.lo->table.current_for_thrust(prop), b.hi->table.current_for_thrust(prop), b.w);
@@ -118,6 +118,16 @@ std::error_code ThrusterModel::set_commands(const allocation::ThrustVector& comm
   return {};
 }
 
+bool ThrusterModel::set_failed(int i, bool dead) {
+  if (i < 0 || i >= size()) return false;
+  thrusters_[static_cast<std::size_t>(i)].failed = dead;
+  return true;
+}
+
+bool ThrusterModel::failed(int i) const {
+  return i >= 0 && i < size() && thrusters_[static_cast<std::size_t>(i)].failed;
+}
+
 void ThrusterModel::set_neutral() {
   commanded_.setZero();
 }
@@ -130,7 +140,7 @@ void ThrusterModel::step(double dt) {
   double current = 0;
   for (int i = 0; i < size(); ++i) {
     const auto& m = thrusters_[static_cast<std::size_t>(i)];
-    if (!m.enabled) {
+    if (!m.running()) {
       delivered_[i] = 0;
       continue;
     }

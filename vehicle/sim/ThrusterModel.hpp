@@ -39,6 +39,10 @@ class ThrusterModel {
   // non-finite command.
   std::error_code set_commands(const allocation::ThrustVector& commanded_n);
   void set_neutral();
+  // A thruster that dies (flooded motor, cut wire) delivers 0 whatever it is told, and draws
+  // no current, until it is repaired. False when i is not a thruster of this layout.
+  bool set_failed(int i, bool dead);
+  [[nodiscard]] bool failed(int i) const;
   [[nodiscard]] const allocation::ThrustVector& commanded() const { return commanded_; }
 
   // Advances the lag and the bus by dt seconds.
@@ -58,6 +62,8 @@ class ThrusterModel {
   struct Mounting {
     bool reversed;
     bool enabled;
+    bool failed;  // the hardware died at run time (scenarios): it delivers nothing
+    [[nodiscard]] bool running() const { return enabled && !failed; }
   };
   // The T200 at one voltage, with its limits precomputed: the hot path only interpolates.
   struct Sample {

@@ -109,7 +109,8 @@ TEST(SimBackend, FirstReadSetsTheOriginThenPhysicsRunsInWholeSteps) {
   EXPECT_EQ(s0.t_mono_ns, 5'000'000'000);
   EXPECT_EQ(s0.t_utc_us, clock.now_utc_us());
   EXPECT_EQ(s0.thruster_count, 8);
-  EXPECT_TRUE(s0.position_valid);
+  EXPECT_FALSE(s0.position_valid);  // no sensor reports position: navigation estimates it
+  EXPECT_FALSE(s0.dvl_valid);       // the first DVL ping arrives 0.1 s after it was taken
   EXPECT_NEAR(s0.depth_m, 2.0, 0.01);
   EXPECT_NEAR(s0.bus_voltage_v, 12.0, 1e-12);
 
@@ -185,9 +186,10 @@ TEST(SimBackend, FullSurgeThroughTheThrusterModelSettlesAtTheDragBalance) {
   std::printf(
       "backend surge: X = %.2f N, bus %.2f V %.1f A, u = %.4f m/s (DVL %.4f), analytic "
       "%.4f m/s\n",
-      tau[0], s.bus_voltage_v, s.bus_current_a, b.truth().nu[0], s.velocity_body[0], expected);
+      tau[0], s.bus_voltage_v, s.bus_current_a, b.truth().nu[0], s.dvl_velocity_body[0], expected);
   EXPECT_NEAR(b.truth().nu[0], expected, 0.02 * expected);
-  EXPECT_NEAR(s.velocity_body[0], b.truth().nu[0], 0.03);
+  ASSERT_TRUE(s.dvl_valid);
+  EXPECT_NEAR(s.dvl_velocity_body[0], 1.01 * b.truth().nu[0], 0.03);  // 1 % scale error
   EXPECT_NEAR(s.bus_voltage_v, 12 - 0.02 * s.bus_current_a, 1e-9);
   EXPECT_GT(s.bus_current_a, 30);
 
@@ -211,9 +213,83 @@ TEST(SimBackend, CurrentAndLeakCanBeSet) {
   const auto s = run(b, clock, 30);
   EXPECT_TRUE(s.leak);
   EXPECT_NEAR(b.truth().position_ned.y() / 30, 0.25, 0.03);  // drifting east with the water
-  EXPECT_NEAR(s.position_ned[1], b.truth().position_ned.y(), 0.05);
+  EXPECT_NEAR(s.dvl_velocity_body[1], 1.01 * 0.25, 0.03);    // the DVL sees the drift
   b.set_leak(false);
   EXPECT_FALSE(run(b, clock, 0.01).leak);
+}
+
+TEST(SimBackend, GustsAreAdvancedOnThePhysicsStepAndRepeatableForASeed) {
+  auto currents = [](std::uint64_t seed) {
+    core::ManualClock clock;
+    sim::SimConfig cfg;
+    cfg.seed = seed;
+    cfg.current_ned = {0.3, 0, 0};
+    cfg.gust_sigma_m_s = 0.05;
+    SimBackend b(cfg, clock);
+    std::vector<double> c;
+    b.read(0);
+    for (int i = 1; i <= 200; ++i) {
+      b.read(i * 100'000'000LL);
+      c.push_back(b.current_ned().x());
+      c.push_back(b.current_ned().y());
+    }
+    return c;
+  };
+  const auto a = currents(3);
+  EXPECT_EQ(a, currents(3));
+  EXPECT_NE(a, currents(4));
+  double lo = 1, hi = -1;
+  for (std::size_t i = 0; i < a.size(); i += 2) {
+    lo = std::min(lo, a[i]);
+    hi = std::max(hi, a[i]);
+  }
+  EXPECT_GE(lo, 0.2 - 1e-12);  // clipped at +-0.1 m/s around the steady 0.3 m/s
+  EXPECT_LE(hi, 0.4 + 1e-12);
+  EXPECT_GT(hi - lo, 0.02);  // and it does move
+}
+
+TEST(SimBackend, ADeadThrusterDeliversNothingWhateverItIsTold) {
+  core::ManualClock clock;
+  SimBackend b(sim::SimConfig{}, clock);
+  ASSERT_FALSE(b.configure());
+  ASSERT_FALSE(b.activate());
+  b.read(0);
+  EXPECT_TRUE(b.set_thruster_failed(2, true));
+  EXPECT_FALSE(b.set_thruster_failed(8, true));
+  ASSERT_FALSE(b.write(all_thrust(10)));
+  const auto s = run(b, clock, 2.0);
+  EXPECT_EQ(s.thrust_n[2], 0.0);
+  EXPECT_NEAR(s.thrust_n[1], 10.0, 0.5);
+  EXPECT_TRUE(b.set_thruster_failed(2, false));
+  const auto s2 = run(b, clock, 2.0);
+  EXPECT_NEAR(s2.thrust_n[2], 10.0, 0.5);
+}
+
+TEST(SimBackend, SensorProfileDecidesThePositionSources) {
+  core::ManualClock clock;
+  sim::SimConfig cfg;
+  cfg.sensor_profile = "none";
+  SimBackend none(cfg, clock);
+  EXPECT_FALSE(none.capabilities().has_position);
+  none.read(0);
+  const auto s = run(none, clock, 2.0);
+  EXPECT_FALSE(s.dvl_valid);
+  EXPECT_FALSE(s.usbl_valid);
+  cfg.sensor_profile = "usbl";
+  core::ManualClock clock2;
+  SimBackend usbl(cfg, clock2);
+  EXPECT_TRUE(usbl.capabilities().has_position);
+  usbl.read(0);
+  const auto u = run(usbl, clock2, 2.0);
+  EXPECT_TRUE(u.dvl_valid);
+  EXPECT_TRUE(u.usbl_valid);
+  cfg.sensor_profile = "sonar";
+  try {
+    SimBackend bad(cfg, clock);
+    FAIL() << "unknown profile accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("sensor_profile"), std::string::npos) << e.what();
+  }
 }
 
 TEST(SimBackend, SameSeedSameRun) {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "vehicle/core/Euler.hpp"
+#include "vehicle/sim/SensorProfiles.hpp"
 
 using namespace scorpion::vehicle;
 using namespace scorpion::vehicle::sim;
@@ -110,35 +111,82 @@ TEST(SensorModel, GyroBiasWandersSlowlyAndStaysBounded) {
   EXPECT_LT(s.sigma, 0.07 * kDeg);
 }
 
-TEST(SensorModel, PositionSourceGivesNoisyTruthAtItsRate) {
-  SensorModel m(SensorConfig{});
+TEST(SensorModel, DvlReportsVelocityWithItsScaleErrorNoiseAndLatency) {
+  SensorModel m(SensorConfig{});  // dvl on: 8 Hz, 0.5 cm/s, +1 %, 0.1 s late
   const BodyState truth = truth_at(2.0);
   core::VehicleState out;
-  std::vector<double> u, north;
-  for (int i = 0; i < kN; ++i) {
-    m.sample(i * 125'000'000LL, truth, out);  // 8 Hz
-    ASSERT_TRUE(out.position_valid);
-    ASSERT_TRUE(out.velocity_valid);
-    u.push_back(out.velocity_body[0] - 0.2);
-    north.push_back(out.position_ned[0] - 1.0);
+  std::vector<double> u;
+  std::int64_t last_stamp = -1;
+  for (int i = 0; i < kN * 25; ++i) {
+    const std::int64_t t = i * 5'000'000LL;  // read at 200 Hz
+    m.sample(t, truth, out);
+    EXPECT_FALSE(out.position_valid);  // no sensor reports position
+    if (t < 100'000'000) {
+      EXPECT_FALSE(out.dvl_valid) << "the first ping is still in flight at " << t;
+      continue;
+    }
+    ASSERT_TRUE(out.dvl_valid);
+    // The newest ping is the one taken on the 125 ms grid at least 100 ms ago.
+    const std::int64_t expected = ((t - 100'000'000) / 125'000'000) * 125'000'000;
+    ASSERT_EQ(out.dvl_t_mono_ns, expected) << "at " << t;
+    if (out.dvl_t_mono_ns != last_stamp) {
+      last_stamp = out.dvl_t_mono_ns;
+      u.push_back(out.dvl_velocity_body[0] - 1.01 * 0.2);
+    }
   }
-  EXPECT_NEAR(stats_of(u).sigma, 0.005, 0.005 * 0.05);
-  EXPECT_NEAR(stats_of(north).sigma, 0.01, 0.01 * 0.05);
-  // Held between DVL pings.
-  const double held = out.velocity_body[0];
-  m.sample((kN - 1) * 125'000'000LL + 60'000'000LL, truth, out);
-  EXPECT_EQ(out.velocity_body[0], held);
+  const auto st = stats_of(u);
+  EXPECT_NEAR(st.sigma, 0.005, 0.005 * 0.05);
+  EXPECT_NEAR(st.mean, 0, 4 * 0.005 / std::sqrt(static_cast<double>(u.size())));
 }
 
-TEST(SensorModel, WithoutAPositionSourceNothingIsValid) {
+TEST(SensorModel, UsblFixesAreLateBiasedNoisyAndSometimesWild) {
   SensorConfig c;
-  c.position_source = false;
+  c.usbl = true;
+  c.usbl_bias_ned = {0.1, 0, 0};
   SensorModel m(c);
+  const BodyState truth = truth_at(2.0);
   core::VehicleState out;
-  out.position_valid = true;
-  m.sample(0, truth_at(2.0), out);
-  EXPECT_FALSE(out.position_valid);
-  EXPECT_FALSE(out.velocity_valid);
+  std::vector<double> north;
+  int wild = 0;
+  std::int64_t last_stamp = -1;
+  for (int i = 0; i < 20000 * 100; ++i) {
+    const std::int64_t t = i * 5'000'000LL;
+    m.sample(t, truth, out);
+    if (!out.usbl_valid || out.usbl_t_mono_ns == last_stamp) continue;
+    last_stamp = out.usbl_t_mono_ns;
+    ASSERT_EQ(t - out.usbl_t_mono_ns, 500'000'000);  // arrives exactly 0.5 s after the fix
+    const double e = out.usbl_position_ned[0] - 1.0;
+    if (std::abs(e - 0.1) > 0.6) {
+      ++wild;
+    } else {
+      north.push_back(e);
+    }
+  }
+  ASSERT_GT(north.size(), 15000u);
+  const auto st = stats_of(north);
+  EXPECT_NEAR(st.mean, 0.1, 0.01);
+  EXPECT_NEAR(st.sigma, 0.1, 0.1 * 0.05);
+  // 1 % outliers with a 3 m spread: about 0.85 % of them land more than 0.6 m away.
+  const double frac = wild / static_cast<double>(north.size() + wild);
+  EXPECT_GT(frac, 0.005);
+  EXPECT_LT(frac, 0.013);
+}
+
+TEST(SensorModel, NoneProfileHasNoPositionSourceAndADeadDvlGoesInvalid) {
+  SensorModel none(sensor_profile("none", 1));
+  core::VehicleState out;
+  none.sample(0, truth_at(2.0), out);
+  none.sample(500'000'000, truth_at(2.0), out);
+  EXPECT_FALSE(out.dvl_valid);
+  EXPECT_FALSE(out.usbl_valid);
+
+  SensorModel m(sensor_profile("dvl", 1));
+  for (int i = 0; i < 100; ++i) m.sample(i * 5'000'000LL, truth_at(2.0), out);
+  EXPECT_TRUE(out.dvl_valid);
+  m.set_dvl_working(false);
+  m.sample(100 * 5'000'000LL, truth_at(2.0), out);
+  EXPECT_FALSE(out.dvl_valid);
+  EXPECT_THROW(sensor_profile("sonar", 1), std::invalid_argument);
 }
 
 TEST(SensorModel, InternalSensorsAndLeak) {
@@ -165,7 +213,7 @@ TEST(SensorModel, SameSeedSameOutputOtherSeedOtherOutput) {
       v.push_back(out.depth_m);
       v.push_back(out.rates_body[0]);
       v.push_back(out.attitude_wxyz[3]);
-      v.push_back(out.position_ned[1]);
+      v.push_back(out.dvl_velocity_body[1]);
     }
     return v;
   };

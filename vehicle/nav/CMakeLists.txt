@@ -1,0 +1,1 @@
+target_sources(scorpion_vehicle PRIVATE NavEstimator.cpp)

@@ -1,0 +1,242 @@
+#include "vehicle/scenario/ScenarioRunner.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "vehicle/backend/SimBackend.hpp"
+#include "vehicle/control/AllocationStage.hpp"
+#include "vehicle/control/ControlLoop.hpp"
+#include "vehicle/core/Euler.hpp"
+#include "vehicle/core/ManualClock.hpp"
+
+namespace scorpion::vehicle::scenario {
+
+namespace {
+
+constexpr double kDegPerRad = 180 / std::numbers::pi;
+
+sim::SimConfig sim_config(const Scenario& sc) {
+  sim::SimConfig c;
+  c.hydro_preset = sc.hydro_preset;
+  c.seed = sc.seed;
+  c.initial_depth_m = sc.initial_depth_m;
+  c.initial_heading_rad = sc.initial_heading_deg / kDegPerRad;
+  c.current_ned = sc.current_ned;
+  c.gust_sigma_m_s = sc.gust_sigma_m_s;
+  c.gust_time_s = sc.gust_time_s;
+  c.gust_clip_m_s = sc.gust_clip_m_s;
+  c.sensor_profile = sc.sensor_profile;
+  c.usbl_bias_ned = sc.usbl_bias_ned;
+  return c;
+}
+
+// Everything one run needs, wired as App wires scorpiond (but on a ManualClock).
+struct Rig {
+  Rig(const Scenario& sc, const control::ControlLoopConfig& control)
+      : clock(1'000'000'000),
+        layout(allocation::vectored_6dof_layout()),
+        sim(sim_config(sc), clock, layout),
+        stage(layout, {}),
+        loop(loop_config(sc, control), clock, sim, stage) {}
+  static control::ControlLoopConfig loop_config(const Scenario& sc,
+                                                const control::ControlLoopConfig& control) {
+    control::ControlLoopConfig c = control;
+    c.rate_hz = sc.control_rate_hz;
+    c.initial_mode = control::ControlMode::kStabilize;
+    return c;
+  }
+  core::ManualClock clock;
+  allocation::ThrusterLayout layout;
+  backend::SimBackend sim;
+  control::AllocationStage stage;
+  control::ControlLoop loop;
+};
+
+double true_yaw(const sim::BodyState& b) {
+  const auto& q = b.attitude;
+  return core::euler_zyx_from_quaternion({q.w(), q.x(), q.y(), q.z()})[2];
+}
+
+}  // namespace
+
+ScenarioReport ScenarioRunner::run(std::vector<TraceRow>* trace) const {
+  Rig rig(sc_, control_);
+  if (const auto ec = rig.sim.configure()) {
+    throw ScenarioError("scenario '" + sc_.name +
+                        "': the simulator did not configure: " + ec.message());
+  }
+  ScenarioReport rep;
+  rep.name = sc_.name;
+  rep.seed = sc_.seed;
+  rep.sensor_profile = sc_.sensor_profile;
+  rep.duration_s = sc_.duration_s;
+  rep.window_start_s = sc_.window_start_s;
+  rep.window_end_s = sc_.window_end_s;
+
+  const auto period_ns = static_cast<std::int64_t>(std::llround(1e9 / sc_.control_rate_hz));
+  const double dt = static_cast<double>(period_ns) * 1e-9;
+  const auto cycles = static_cast<std::int64_t>(std::llround(sc_.duration_s / dt));
+  const auto trace_every =
+      std::max<std::int64_t>(1, std::llround(sc_.control_rate_hz / sc_.trace_hz));
+  std::array<double, 4> sticks{};
+  std::int64_t seq = 0;
+  std::uint64_t next_id = 1;
+  std::uint64_t cursor = 0;
+  std::size_t next_event = 0;
+  std::int64_t window_cycles = 0, held_cycles = 0;
+  double mean_n = 0, mean_e = 0;
+  control::ControlSnapshot snap;
+
+  auto command = [&](control::ControlCommand c) {
+    c.id = next_id++;
+    rig.loop.submit(c);
+  };
+  auto apply = [&](const ScenarioEvent& e) {
+    using K = ScenarioEvent::Kind;
+    using CK = control::ControlCommand::Kind;
+    control::ControlCommand c;
+    switch (e.kind) {
+      case K::kArm:
+        c.kind = CK::kArm;
+        command(c);
+        break;
+      case K::kDisarm:
+        c.kind = CK::kDisarm;
+        command(c);
+        break;
+      case K::kSetMode:
+        c.kind = CK::kSetMode;
+        c.mode = *control::control_mode_from_string(e.mode);
+        command(c);
+        break;
+      case K::kSticks:
+        sticks = e.sticks;
+        break;
+      case K::kCurrent:
+        rig.sim.set_current_ned({e.vec[0], e.vec[1], e.vec[2]});
+        break;
+      case K::kGusts:
+        rig.sim.set_gusts(e.gust_sigma_m_s, e.gust_time_s, e.gust_clip_m_s);
+        break;
+      case K::kThrusterFail:
+      case K::kThrusterRepair:
+        if (!rig.sim.set_thruster_failed(e.thruster, e.kind == K::kThrusterFail)) {
+          throw ScenarioError("scenario '" + sc_.name + "': thruster " +
+                              std::to_string(e.thruster) + " does not exist (0-" +
+                              std::to_string(rig.layout.size() - 1) + ")");
+        }
+        break;
+      case K::kThrusterDisable:
+      case K::kThrusterEnable:
+        c.kind = CK::kSetThrusterEnabled;
+        c.thruster = e.thruster;
+        c.enabled = e.kind == K::kThrusterEnable;
+        command(c);
+        break;
+      case K::kSensor:
+        if (e.sensor == "dvl") rig.sim.set_dvl_working(e.working);
+        if (e.sensor == "usbl") rig.sim.set_usbl_working(e.working);
+        break;
+      case K::kUsblBias:
+        rig.sim.set_usbl_bias_ned({e.vec[0], e.vec[1], e.vec[2]});
+        break;
+    }
+  };
+
+  for (std::int64_t k = 0; k <= cycles; ++k) {
+    const double t = static_cast<double>(k) * dt;
+    while (next_event < sc_.events.size() && sc_.events[next_event].t_s <= t + 1e-9) {
+      apply(sc_.events[next_event++]);
+    }
+    // The scripted pilot: a fresh snapshot every cycle, as a console at the loop rate.
+    control::ControlCommand in;
+    in.kind = control::ControlCommand::Kind::kInput;
+    in.input.seq = ++seq;
+    in.input.t_rx_mono_ns = rig.clock.now_mono_ns();
+    in.input.axis_count = 4;
+    in.input.axes[0] = sticks[3];
+    in.input.axes[1] = sticks[2];
+    in.input.axes[2] = sticks[1];
+    in.input.axes[3] = -sticks[0];
+    rig.loop.submit(in);
+    if (k > 0) rig.clock.advance_ns(period_ns);
+    rig.loop.step();
+    rig.loop.snapshots().read(snap);
+
+    while (cursor < rig.loop.events().head()) {
+      control::ControlEvent ev;
+      if (!rig.loop.events().read(++cursor, ev)) continue;
+      using EK = control::ControlEvent::Kind;
+      if (ev.kind == EK::kCommandResult && !ev.ok) {
+        rep.refused.push_back({t, std::string(ev.code_str()), std::string(ev.message_str())});
+      } else if (ev.kind == EK::kAlert) {
+        rep.alerts.push_back({t, std::string(ev.code_str()), std::string(ev.message_str())});
+      }
+    }
+
+    const sim::BodyState& truth = rig.sim.truth();
+    const Eigen::Vector2d sp(snap.north_setpoint_m, snap.east_setpoint_m);
+    const Eigen::Vector2d est(snap.state.position_ned[0], snap.state.position_ned[1]);
+    const Eigen::Vector2d tru(truth.position_ned.x(), truth.position_ned.y());
+    const double yaw = true_yaw(truth);
+    const auto& alloc = rig.stage.last();
+    const bool saturated =
+        snap.armed && !snap.input_stale && (alloc.weighted_error > 0.01 || alloc.current_limited);
+    const double power = snap.state.bus_voltage_v * snap.state.bus_current_a;
+
+    if (t >= sc_.window_start_s - 1e-9 && t <= sc_.window_end_s + 1e-9) {
+      ++window_cycles;
+      if (k > 0) rep.energy_j += power * dt;
+      if (saturated) rep.time_saturated_s += dt;
+      if (snap.position_held) {
+        ++held_cycles;
+        rep.control_horizontal_m.add((est - sp).norm());
+        rep.truth_horizontal_m.add((tru - sp).norm());
+        mean_n += tru.x() - sp.x();
+        mean_e += tru.y() - sp.y();
+      }
+      if (snap.depth_held) rep.depth_m.add(truth.position_ned.z() - snap.depth_setpoint_m);
+      if (snap.heading_held) {
+        rep.yaw_deg.add(core::wrap_pi(yaw - snap.heading_setpoint_rad) * kDegPerRad);
+      }
+    }
+    if (trace != nullptr && k % trace_every == 0) {
+      TraceRow r;
+      r.t_s = t;
+      r.mode = static_cast<int>(snap.mode);
+      for (int i = 0; i < 3; ++i) {
+        r.truth_ned_m[static_cast<std::size_t>(i)] = truth.position_ned[i];
+        r.estimate_ned_m[static_cast<std::size_t>(i)] =
+            snap.state.position_ned[static_cast<std::size_t>(i)];
+      }
+      r.setpoint_ned_m = {sp.x(), sp.y(), snap.depth_setpoint_m};
+      r.position_held = snap.position_held;
+      r.truth_yaw_deg = yaw * kDegPerRad;
+      r.yaw_setpoint_deg = snap.heading_setpoint_rad * kDegPerRad;
+      r.control_error_m = snap.position_held ? (est - sp).norm() : 0.0;
+      r.truth_error_m = snap.position_held ? (tru - sp).norm() : 0.0;
+      r.nav_sigma_m = snap.nav_sigma_m;
+      const Eigen::Vector3d c = rig.sim.current_ned();
+      r.current_ne_m_s = {c.x(), c.y()};
+      r.bus_power_w = power;
+      r.wrench_demand = snap.wrench_demand;
+      r.saturated = saturated;
+      trace->push_back(r);
+    }
+  }
+  rep.held_fraction =
+      window_cycles > 0 ? static_cast<double>(held_cycles) / static_cast<double>(window_cycles) : 0;
+  if (held_cycles > 0) {
+    rep.truth_mean_offset_ne_m = {mean_n / static_cast<double>(held_cycles),
+                                  mean_e / static_cast<double>(held_cycles)};
+  }
+  const double window = sc_.window_end_s - sc_.window_start_s;
+  rep.mean_power_w = window > 0 ? rep.energy_j / window : 0;
+  rep.final_mode = std::string(control::to_string(snap.mode));
+  rep.final_armed = snap.armed;
+  rep.usbl_accepted = rig.loop.navigation().usbl_accepted;
+  rep.usbl_rejected = rig.loop.navigation().usbl_rejected;
+  return rep;
+}
+
+}  // namespace scorpion::vehicle::scenario
