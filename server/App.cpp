@@ -19,6 +19,9 @@ vehicle::sim::SimConfig sim_config(const ServerConfig& cfg) {
   s.seed = cfg.sim_seed;
   s.initial_depth_m = cfg.sim_initial_depth_m;
   s.current_ned = cfg.sim_current_ned;
+  s.sensor_profile = cfg.sim_sensor_profile;
+  s.usbl_bias_ned = cfg.sim_usbl_bias_ned;
+  s.gust_sigma_m_s = cfg.sim_gust_sigma_m_s;
   s.bus_voltage_v = cfg.allocation.bus_voltage_v;  // allocation plans for the bus the sim supplies
   return s;
 }

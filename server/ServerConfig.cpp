@@ -115,6 +115,43 @@ const std::vector<Key>& keys() {
       bound(
           "sim", "current_ned", "vec3", -2, 2, "steady water current, m/s north, east, down",
           [](auto& c) -> auto& { return c.sim_current_ned; }),
+      // Station keeping and its sensors (issue 4).
+      bound(
+          "sim", "sensor_profile", "enum:dvl,usbl,none", 0, 0,
+          "simulated position sensors: dvl (dead reckoning), usbl (USBL + DVL), none (no "
+          "position: station keeping is refused)",
+          [](auto& c) -> auto& { return c.sim_sensor_profile; }),
+      bound(
+          "sim", "usbl_bias_ned", "vec3", -10, 10,
+          "fixed error of the simulated USBL fixes, m north, east, down",
+          [](auto& c) -> auto& { return c.sim_usbl_bias_ned; }),
+      bound(
+          "sim", "gust_sigma_m_s", "number", 0, 1,
+          "gusts on the simulated current: Gauss-Markov sigma (5 s, clipped at 2 sigma)",
+          [](auto& c) -> auto& { return c.sim_gust_sigma_m_s; }),
+      bound(
+          "station_keeping", "position_kp", "number", 0.1, 10,
+          "m/s of velocity demand per m of position error",
+          [](auto& c) -> auto& { return c.control.gains.station.position_kp; }),
+      bound(
+          "station_keeping", "velocity_kp", "number", 0, 2000, "N per m/s of velocity error",
+          [](auto& c) -> auto& { return c.control.gains.station.velocity.kp; }),
+      bound(
+          "station_keeping", "velocity_ki", "number", 0, 2000,
+          "N per m of integrated velocity error",
+          [](auto& c) -> auto& { return c.control.gains.station.velocity.ki; }),
+      bound(
+          "station_keeping", "max_speed_m_s", "number", 0.05, 2,
+          "limit of the horizontal velocity demand",
+          [](auto& c) -> auto& { return c.control.gains.station.max_speed_m_s; }),
+      bound(
+          "station_keeping", "max_accel_m_s2", "number", 0.01, 5,
+          "rate limit of the velocity demand",
+          [](auto& c) -> auto& { return c.control.gains.station.max_accel_m_s2; }),
+      bound(
+          "station_keeping", "pilot_speed_m_s", "number", 0, 2,
+          "body velocity at full surge/sway stick (times the stick gain)",
+          [](auto& c) -> auto& { return c.control.gains.station.pilot_speed_m_s; }),
   };
   return k;
 }

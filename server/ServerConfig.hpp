@@ -27,6 +27,10 @@ struct ServerConfig {
   std::uint64_t sim_seed = 1;
   double sim_initial_depth_m = 2.0;
   std::array<double, 3> sim_current_ned{0, 0, 0};
+  // Simulator sensors and gusts (station keeping, issue 4)
+  std::string sim_sensor_profile = "dvl";  // dvl, usbl, none (see SensorProfiles.hpp)
+  std::array<double, 3> sim_usbl_bias_ned{0, 0, 0};
+  double sim_gust_sigma_m_s = 0;
   vehicle::control::ControlLoopConfig control{};
   vehicle::control::AllocationStage::Config allocation{};
 };

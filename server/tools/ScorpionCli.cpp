@@ -1,12 +1,18 @@
 #include "server/tools/ScorpionCli.hpp"
 
 #include <charconv>
+#include <fstream>
 #include <iomanip>
+#include <nlohmann/json.hpp>
 #include <ostream>
+#include <sstream>
 
 #include "proto/ProtocolVersion.hpp"
 #include "server/ServerConfig.hpp"
 #include "vehicle/control/AllocationStage.hpp"
+#include "vehicle/scenario/ScenarioRunner.hpp"
+#include "vehicle/scenario/SvgPlot.hpp"
+#include "vehicle/scenario/TraceWriter.hpp"
 
 namespace scorpion::server::tools {
 
@@ -17,6 +23,9 @@ const char* kUsage =
     "  layout                 thrusters, effectiveness matrix B (tau = B f) and axis capacity\n"
     "  allocate X Y Z K M N   allocate a body wrench (N, N m): thrusts, PWM, current, achieved\n"
     "  config check FILE      validate a scorpiond configuration file\n"
+    "  sim --scenario FILE --report OUT.json [--trace OUT.csv] [--plot OUT.svg]\n"
+    "                         run a scripted dive (docs/scenarios.md) at full speed through\n"
+    "                         the real control loop and simulator; report, trace, plot\n"
     "  version                versions of this tool and of the wire protocol\n";
 
 int layout(std::ostream& out) {
@@ -77,6 +86,66 @@ int allocate(const std::vector<std::string>& args, std::ostream& out, std::ostre
   return 0;
 }
 
+// Writes text to a file; false (with a message naming the file) when it cannot.
+bool write_file(const std::string& path, const std::string& text, std::ostream& err) {
+  std::ofstream f(path);
+  if (f) f << text;
+  if (!f) {
+    err << "scorpion sim: cannot write '" << path << "': check the folder exists and is writable\n";
+    return false;
+  }
+  return true;
+}
+
+int sim(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  std::string scenario, report, trace, plot;
+  for (std::size_t i = 1; i < args.size(); ++i) {
+    std::string* target = args[i] == "--scenario" ? &scenario
+                          : args[i] == "--report" ? &report
+                          : args[i] == "--trace"  ? &trace
+                          : args[i] == "--plot"   ? &plot
+                                                  : nullptr;
+    if (target == nullptr || i + 1 >= args.size()) {
+      err << "scorpion sim: '" << args[i] << "' "
+          << (target == nullptr ? "is not an option" : "needs a file name") << "\n"
+          << "usage: scorpion sim --scenario FILE --report OUT.json [--trace OUT.csv] "
+             "[--plot OUT.svg]\n";
+      return 2;
+    }
+    *target = args[++i];
+  }
+  if (scenario.empty() || report.empty()) {
+    err << "scorpion sim: --scenario and --report are required\n"
+        << "usage: scorpion sim --scenario FILE --report OUT.json [--trace OUT.csv] "
+           "[--plot OUT.svg]\n";
+    return 2;
+  }
+  const vehicle::scenario::Scenario sc = vehicle::scenario::load_scenario_file(scenario);
+  std::vector<vehicle::scenario::TraceRow> rows;
+  const bool want_rows = !trace.empty() || !plot.empty();
+  const auto r = vehicle::scenario::ScenarioRunner(sc).run(want_rows ? &rows : nullptr);
+  if (!write_file(report, r.to_json().dump(2) + "\n", err)) return 1;
+  if (!trace.empty()) {
+    std::ostringstream csv;
+    vehicle::scenario::TraceWriter::write(csv, rows);
+    if (!write_file(trace, csv.str(), err)) return 1;
+  }
+  if (!plot.empty() && !write_file(plot, vehicle::scenario::SvgPlot::render(rows, r), err)) {
+    return 1;
+  }
+  out << std::setprecision(4) << sc.name << " (" << sc.duration_s << " s, window "
+      << sc.window_start_s << "-" << sc.window_end_s << " s, sensors " << sc.sensor_profile << ")\n"
+      << "  horizontal error: estimate max " << r.control_horizontal_m.max() << " m rms "
+      << r.control_horizontal_m.rms() << " m; truth max " << r.truth_horizontal_m.max() << " m rms "
+      << r.truth_horizontal_m.rms() << " m\n"
+      << "  depth max " << r.depth_m.max() << " m, yaw max " << r.yaw_deg.max()
+      << " deg, saturated " << r.time_saturated_s << " s, energy " << r.energy_j << " J\n"
+      << "  final mode " << r.final_mode << (r.final_armed ? ", armed" : ", disarmed") << ", "
+      << r.refused.size() << " refused command(s), " << r.alerts.size() << " alert(s)\n"
+      << "  report: " << report << "\n";
+  return 0;
+}
+
 }  // namespace
 
 int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
@@ -91,6 +160,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     }
     if (args[0] == "layout") return layout(out);
     if (args[0] == "allocate") return allocate(args, out, err);
+    if (args[0] == "sim") return sim(args, out, err);
     if (args[0] == "config" && args.size() == 3 && args[1] == "check") {
       ServerConfig cfg;
       load_config_file(args[2], cfg);

@@ -10,6 +10,7 @@ namespace scorpion::server::tools {
 //   scorpion layout                     the thrusters, the effectiveness matrix, axis capacity
 //   scorpion allocate X Y Z K M N       a wrench (N, N m) -> thrusts, PWM, current, achieved
 //   scorpion config check FILE          validate a scorpiond configuration file
+//   scorpion sim --scenario FILE --report OUT.json [--trace OUT.csv] [--plot OUT.svg]
 //   scorpion version
 // Returns the process exit code; prints errors naming what failed.
 int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);

@@ -31,6 +31,8 @@ void StationKeeper::capture(const nav::NavEstimate& est, const Eigen::Vector2d& 
   v_demand_ = {est.velocity_ned[0], est.velocity_ned[1]};
   last_v_ = v_demand_;
   accel_.setZero();
+  last_force_ = force_ned;
+  force_limit_ = 1e9;
   north_.reset(force_ned.x());
   east_.reset(force_ned.y());
 }
@@ -62,10 +64,19 @@ Eigen::Vector2d StationKeeper::compute(const nav::NavEstimate& est,
   last_v_ = v;
 
   const Eigen::Vector2d err = v_demand_ - v;
-  return {north_.update(err.x(), accel_.x(), dt), east_.update(err.y(), accel_.y(), dt)};
+  last_force_ = {north_.update(err.x(), accel_.x(), dt), east_.update(err.y(), accel_.y(), dt)};
+  last_force_ = limit_norm(last_force_, force_limit_);
+  return last_force_;
 }
 
 void StationKeeper::back_calculate(const Eigen::Vector2d& achieved_ned, double dt) {
+  const double demand = last_force_.norm();
+  const double along = demand > 0 ? achieved_ned.dot(last_force_) / demand : 0.0;
+  if (demand > 1.0 && along < (1 - g_.limit_margin) * demand) {
+    force_limit_ = std::max(1.0, (1 + g_.limit_margin) * along);
+  } else {
+    force_limit_ = std::min(1e9, std::max(force_limit_, demand) + g_.limit_recovery_n_per_s * dt);
+  }
   north_.back_calculate(achieved_ned.x(), dt);
   east_.back_calculate(achieved_ned.y(), dt);
 }

@@ -16,6 +16,11 @@ struct StationKeepGains {
   double accel_filter_hz = 1.5;  // low-pass on the differentiated velocity
   double pilot_speed_m_s = 0.4;  // body velocity at full stick (times the stick gain)
   double leash_m = 1.0;          // the held setpoint stays this close to the estimate
+  // When the thrusters fall short, the force demand keeps its direction and shrinks to what
+  // they delivered along it (plus this margin), instead of asking the allocator for a force
+  // it can only approximate in another direction; it grows back at limit_recovery_n_per_s.
+  double limit_margin = 0.05;
+  double limit_recovery_n_per_s = 100;
 };
 
 // Horizontal station keeping in NED, cascaded: position error -> velocity demand (P, plus the
@@ -41,6 +46,9 @@ class StationKeeper {
   [[nodiscard]] const Eigen::Vector2d& setpoint_ne() const { return setpoint_; }
   [[nodiscard]] const Eigen::Vector2d& velocity_demand_ne() const { return v_demand_; }
   [[nodiscard]] bool captured() const { return captured_; }
+  [[nodiscard]] Eigen::Vector2d integral_ne() const {
+    return {north_.integral_output(), east_.integral_output()};
+  }
 
  private:
   StationKeepGains g_;
@@ -50,6 +58,8 @@ class StationKeeper {
   Eigen::Vector2d v_demand_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d last_v_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d accel_ = Eigen::Vector2d::Zero();  // filtered measured acceleration
+  Eigen::Vector2d last_force_ = Eigen::Vector2d::Zero();
+  double force_limit_ = 1e9;  // N, the norm the demand may have (see limit_margin)
 };
 
 }  // namespace scorpion::vehicle::control

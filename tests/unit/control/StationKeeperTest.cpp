@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace scorpion::vehicle;
@@ -80,12 +81,15 @@ TEST(StationKeeper, PilotStickVelocityIsBodyFrameAndMovesTheSetpoint) {
 }
 
 TEST(StationKeeper, BackCalculationStopsWindupWhenTheThrustersCannotDeliver) {
-  auto final_demand = [](double back_calc) {
+  struct Out {
+    Eigen::Vector2d force, integral;
+  };
+  auto saturated_run = [](double back_calc) {
     control::StationKeepGains g;
     g.velocity.back_calc = back_calc;
     StationKeeper sk(g);
     PointMass m;
-    m.current = {0.8, 0};  // 80 N of drag; the thrusters give 40
+    m.current = {0.8, 0};  // 80 N of drag; the thrusters give 40 N along x at most
     sk.capture(m.estimate(), Eigen::Vector2d::Zero());
     Eigen::Vector2d f = Eigen::Vector2d::Zero();
     for (int i = 0; i < 30 * 200; ++i) {
@@ -94,12 +98,32 @@ TEST(StationKeeper, BackCalculationStopsWindupWhenTheThrustersCannotDeliver) {
       m.step(delivered, kDt);
       sk.back_calculate(delivered, kDt);
     }
-    return f.x();
+    return Out{f, sk.integral_ne()};
   };
-  const double with = final_demand(2.0);
-  const double without = final_demand(0.0);
-  // Without it the integrator sits at its limit; with it the demand stays near what the
+  const Out with = saturated_run(2.0);
+  const Out without = saturated_run(0.0);
+  // Without it the integrator sits at its limit; with it the integrator stays near what the
   // thrusters deliver, so the hold recovers at once when the current eases.
-  EXPECT_LT(without, -100);
-  EXPECT_GT(with, without + 40);
+  EXPECT_NEAR(without.integral.x(), -control::StationKeepGains{}.velocity.integral_limit, 1e-9);
+  EXPECT_GT(with.integral.x(), without.integral.x() + 30);
+  // Either way the demand keeps its direction and stays near what can be delivered.
+  EXPECT_NEAR(with.force.x(), -42, 1.0);
+  EXPECT_NEAR(with.force.y(), 0, 1e-6);
+}
+
+TEST(StationKeeper, AShortfallShrinksTheDemandAlongItsOwnDirection) {
+  StationKeeper sk;
+  PointMass m;
+  m.current = {0.6, 0.6};
+  sk.capture(m.estimate(), Eigen::Vector2d::Zero());
+  Eigen::Vector2d f = Eigen::Vector2d::Zero();
+  for (int i = 0; i < 20 * 200; ++i) {
+    f = sk.compute(m.estimate(), {0, 0}, 0, kDt);
+    // An allocator that can only give 30 N in y: it would turn the force if asked for more.
+    const Eigen::Vector2d delivered(f.x(), std::clamp(f.y(), -30.0, 30.0));
+    m.step(delivered, kDt);
+    sk.back_calculate(delivered, kDt);
+  }
+  // The demand stops asking for what is not there: within the margin of the delivered force.
+  EXPECT_LT(f.norm(), 1.06 * Eigen::Vector2d(f.x(), std::clamp(f.y(), -30.0, 30.0)).norm() + 1);
 }

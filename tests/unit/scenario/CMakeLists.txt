@@ -1,4 +1,4 @@
-scorpion_add_unit_test(scenario ScenarioTest.cpp ScenarioBehaviourTest.cpp
+scorpion_add_unit_test(scenario ScenarioTest.cpp ScenarioBehaviourTest.cpp ScenarioCliTest.cpp
                        StationKeepingSweepTest.cpp)
 target_compile_definitions(unit_scenario PRIVATE
                            SCORPION_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/vehicle/scenario/scenarios")

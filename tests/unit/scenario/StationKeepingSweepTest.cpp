@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <ostream>
 #include <string>
 
 #include "vehicle/scenario/StationKeepingSweep.hpp"
@@ -42,6 +43,11 @@ struct Param {
   int case_index;
   double direction_deg;
 };
+
+// gtest prints the parameter in ctest's test names: keep it short.
+[[maybe_unused]] void PrintTo(const Param& p, std::ostream* os) {
+  *os << kCases[p.case_index].file << " " << p.direction_deg << " deg";
+}
 
 std::string name_of(const ::testing::TestParamInfo<Param>& i) {
   return std::string(kCases[i.param.case_index].file) + "_current_to_" +
