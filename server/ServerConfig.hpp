@@ -35,6 +35,10 @@ struct ServerConfig {
   double sim_initial_depth_m = 2.0;
   double sim_seabed_depth_m = 5.0;  // the synthetic cameras' scene lies on the same seabed
   std::array<double, 3> sim_current_ned{0, 0, 0};
+  // Simulator sensors and gusts (station keeping, issue 4)
+  std::string sim_sensor_profile = "dvl";  // dvl, usbl, none (see SensorProfiles.hpp)
+  std::array<double, 3> sim_usbl_bias_ned{0, 0, 0};
+  double sim_gust_sigma_m_s = 0;
   vehicle::control::ControlLoopConfig control{};
   vehicle::control::AllocationStage::Config allocation{};
   // Cameras: the `cameras` section, one object per camera id (server/video/CameraJson.cpp).

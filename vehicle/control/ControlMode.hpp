@@ -5,11 +5,12 @@
 
 namespace scorpion::vehicle::control {
 
-// Station keeping (another branch) goes after kDepthHold; the thrust modes follow it.
+// station_keep needs a position source (the navigation estimate valid).
 enum class ControlMode {
   kManual,
   kStabilize,
   kDepthHold,
+  kStationKeep,
   kConstantThrust,     // stick x gain x axis capacity, roll and pitch kept level
   kIncrementalThrust,  // the stick sets the rate of a held thrust, roll and pitch kept level
 };
