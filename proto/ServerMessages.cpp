@@ -94,10 +94,12 @@ json telemetry_json(const ControlSnapshot& s, std::uint64_t seq, const PilotInfo
                  {"blending", s.blending}};
   j["input"] = {{"age_s", s.input_age_s}, {"stale", s.input_stale}, {"seq", s.input_seq}};
   j["gain"] = s.gain;
-  j["setpoints"] = {{"depth_held", s.depth_held},
-                    {"depth_m", s.depth_setpoint_m},
-                    {"heading_held", s.heading_held},
-                    {"heading_deg", heading_deg(s.heading_setpoint_rad)}};
+  j["setpoints"] = {
+      {"depth_held", s.depth_held},       {"depth_m", s.depth_setpoint_m},
+      {"heading_held", s.heading_held},   {"heading_deg", heading_deg(s.heading_setpoint_rad)},
+      {"position_held", s.position_held}, {"north_m", s.north_setpoint_m},
+      {"east_m", s.east_setpoint_m},      {"weathervane", s.weathervane},
+      {"nav_sigma_m", s.nav_sigma_m}};
   return j;
 }
 

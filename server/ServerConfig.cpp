@@ -230,29 +230,42 @@ const std::vector<Key>& keys() {
           "sim", "gust_sigma_m_s", "number", 0, 1,
           "gusts on the simulated current: Gauss-Markov sigma (5 s, clipped at 2 sigma)",
           [](auto& c) -> auto& { return c.sim_gust_sigma_m_s; }),
-      bound(
-          "station_keeping", "position_kp", "number", 0.1, 10,
-          "m/s of velocity demand per m of position error",
-          [](auto& c) -> auto& { return c.control.gains.station.position_kp; }),
-      bound(
-          "station_keeping", "velocity_kp", "number", 0, 2000, "N per m/s of velocity error",
-          [](auto& c) -> auto& { return c.control.gains.station.velocity.kp; }),
-      bound(
-          "station_keeping", "velocity_ki", "number", 0, 2000,
-          "N per m of integrated velocity error",
-          [](auto& c) -> auto& { return c.control.gains.station.velocity.ki; }),
-      bound(
-          "station_keeping", "max_speed_m_s", "number", 0.05, 2,
-          "limit of the horizontal velocity demand",
-          [](auto& c) -> auto& { return c.control.gains.station.max_speed_m_s; }),
-      bound(
-          "station_keeping", "max_accel_m_s2", "number", 0.01, 5,
-          "rate limit of the velocity demand",
-          [](auto& c) -> auto& { return c.control.gains.station.max_accel_m_s2; }),
-      bound(
-          "station_keeping", "pilot_speed_m_s", "number", 0, 2,
-          "body velocity at full surge/sway stick (times the stick gain)",
-          [](auto& c) -> auto& { return c.control.gains.station.pilot_speed_m_s; }),
+      live("1/s", bound(
+                      "station_keeping", "position_kp", "number", 0.1, 10,
+                      "m/s of velocity demand per m of position error",
+                      [](auto& c) -> auto& { return c.control.gains.station.position_kp; })),
+      live("N s/m",
+           bound(
+               "station_keeping", "velocity_kp", "number", 0, 2000, "N per m/s of velocity error",
+               [](auto& c) -> auto& { return c.control.gains.station.velocity.kp; })),
+      live("N/m", bound(
+                      "station_keeping", "velocity_ki", "number", 0, 2000,
+                      "N per m of integrated velocity error",
+                      [](auto& c) -> auto& { return c.control.gains.station.velocity.ki; })),
+      live("m/s", bound(
+                      "station_keeping", "max_speed_m_s", "number", 0.05, 2,
+                      "limit of the horizontal velocity demand",
+                      [](auto& c) -> auto& { return c.control.gains.station.max_speed_m_s; })),
+      live("m/s^2", bound(
+                        "station_keeping", "max_accel_m_s2", "number", 0.01, 5,
+                        "rate limit of the velocity demand",
+                        [](auto& c) -> auto& { return c.control.gains.station.max_accel_m_s2; })),
+      live("m/s", bound(
+                      "station_keeping", "pilot_speed_m_s", "number", 0, 2,
+                      "body velocity at full surge/sway stick (times the stick gain)",
+                      [](auto& c) -> auto& { return c.control.gains.station.pilot_speed_m_s; })),
+      live("deg/s",
+           bound(
+               "station_keeping", "weathervane_deg_s", "number", 0, 30,
+               "weathervane: how fast station keeping turns the bow (the strong side) "
+               "into the current when the thrusters need it; 0 = off",
+               [](auto& c) -> auto& { return c.control.gains.weathervane.turn_rate_deg_s; })),
+      live("fraction",
+           bound(
+               "station_keeping", "weathervane_engage", "number", 0.1, 1,
+               "weathervane: turn once the steady force exceeds this share of what the "
+               "thrusters hold in that direction",
+               [](auto& c) -> auto& { return c.control.gains.weathervane.engage_fraction; })),
   };
   return k;
 }

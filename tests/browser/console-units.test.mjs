@@ -478,6 +478,11 @@ describe('thruster panel', () => {
   test('the mode selector says what the mode holds', () => {
     assert.equal(setpointLabel({ mode: 'depth_hold', setpoints: { depth_held: true, depth_m: 2.345, heading_held: true, heading_deg: 370 } }), 'depth 2.35 m \u00b7 hdg 10.0\u00b0');
     assert.equal(setpointLabel({ mode: 'stabilize', setpoints: { heading_held: false } }), 'hdg: turning');
+    assert.equal(
+      setpointLabel({ mode: 'station_keep', setpoints: { position_held: true, north_m: 1.234, east_m: -0.5, nav_sigma_m: 0.031, depth_held: true, depth_m: 3, heading_held: true, heading_deg: 90, weathervane: true } }),
+      'pos N 1.23 E -0.50 m \u00b10.03 \u00b7 depth 3.00 m \u00b7 hdg 90.0\u00b0 \u00b7 weathervane: bow into the current',
+    );
+    assert.equal(setpointLabel({ mode: 'station_keep', setpoints: { position_held: false, heading_held: false } }), 'pos: no estimate \u00b7 depth: moving \u00b7 hdg: turning');
     assert.equal(setpointLabel({ mode: 'incremental_thrust', wrench: { incremental_held: [20, 0, -3.25, 0, 0, 0], blending: true } }), 'holding X 20.0 Z -3.3 \u00b7 blending');
     assert.equal(setpointLabel({ mode: 'incremental_thrust', wrench: { incremental_held: [0, 0, 0, 0, 0, 0] } }), 'holding nothing');
   });

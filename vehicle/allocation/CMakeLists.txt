@@ -24,6 +24,7 @@ target_sources(
           Allocator.cpp
           BoxQpSolver.cpp
           BvlsAllocator.cpp
+          HorizontalCapacity.cpp
           PseudoInverseAllocator.cpp
           GroupScalingAllocator.cpp
           AllocationSetup.cpp)

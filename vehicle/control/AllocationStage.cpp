@@ -6,7 +6,8 @@ AllocationStage::AllocationStage(const allocation::ThrusterLayout& layout, const
     : cfg_(cfg),
       setup_(allocation::AllocationSetup::make(layout, cfg.bus_voltage_v, cfg.current_budget_a)),
       allocator_(setup_.b, setup_.mapper, setup_.limits),
-      capacity_(setup_.limits.axis_capacity(setup_.b)) {
+      capacity_(setup_.limits.axis_capacity(setup_.b)),
+      envelope_(setup_.b, setup_.mapper, setup_.limits) {
   nominal_ = setup_.limits;
   for (int i = 0; i < layout.size() && i < core::kMaxThrusters; ++i) {
     enabled_[static_cast<std::size_t>(i)] = layout.thrusters[static_cast<std::size_t>(i)].enabled;
@@ -43,6 +44,7 @@ bool AllocationStage::set_thruster_enabled(int i, bool enabled) {
     if (!enabled_[static_cast<std::size_t>(k)]) setup_.limits.disable(k);
   }
   capacity_ = setup_.limits.axis_capacity(setup_.b);
+  envelope_.restart(setup_.limits);
   // The warm-start active set belongs to the old bounds.
   allocator_.reset();
   return true;

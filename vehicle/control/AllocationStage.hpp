@@ -6,6 +6,7 @@
 #include "vehicle/allocation/AllocationResult.hpp"
 #include "vehicle/allocation/AllocationSetup.hpp"
 #include "vehicle/allocation/BvlsAllocator.hpp"
+#include "vehicle/allocation/HorizontalCapacity.hpp"
 #include "vehicle/core/VehicleState.hpp"
 
 namespace scorpion::vehicle::control {
@@ -47,6 +48,10 @@ class AllocationStage {
   [[nodiscard]] const Config& config() const { return cfg_; }
   [[nodiscard]] int size() const { return setup_.limits.size(); }
   [[nodiscard]] const allocation::Wrench& axis_capacity() const { return capacity_; }
+  // The horizontal force envelope (per body direction) of the enabled thrusters. After a
+  // thruster change it is refreshed one direction per call of refresh_envelope(), once a cycle.
+  [[nodiscard]] const allocation::HorizontalCapacity& envelope() const { return envelope_; }
+  void refresh_envelope() { envelope_.step(); }
   // The forward limit with the thruster enabled (percentages stay meaningful when it is off).
   [[nodiscard]] double upper_limit(int i) const { return nominal_.upper[i]; }
   [[nodiscard]] double lower_limit(int i) const { return nominal_.lower[i]; }
@@ -59,6 +64,7 @@ class AllocationStage {
   std::array<bool, core::kMaxThrusters> enabled_{};
   allocation::BvlsAllocator allocator_;
   allocation::Wrench capacity_;
+  allocation::HorizontalCapacity envelope_;
   allocation::AllocationResult last_;
 };
 

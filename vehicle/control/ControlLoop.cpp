@@ -186,6 +186,9 @@ void ControlLoop::apply_input(const PilotInput& in) {
       case ButtonAction::kIncrementalThrust:
         set_mode(ControlMode::kIncrementalThrust, 0);
         break;
+      case ButtonAction::kStationKeep:
+        set_mode(ControlMode::kStationKeep, 0);  // refused with an event without a position
+        break;
       case ButtonAction::kNone:
         break;
     }
@@ -301,6 +304,7 @@ void ControlLoop::step() {
   ++cycle_;
 
   commands_.try_drain([&](const ControlCommand& c) { apply(c, now); });
+  allocator_.refresh_envelope();
 
   core::VehicleState s = backend_.read(now);
   navigate(s);
@@ -333,7 +337,8 @@ void ControlLoop::step() {
   cmd.thruster_count = s.thruster_count;
   const bool drive = armed_ && !stale;
   if (drive) {
-    demand = modes_.compute(mode_, mapping_.demand(input_), gain_, cap, s, nav_.estimate(), dt);
+    demand = modes_.compute(mode_, mapping_.demand(input_), gain_, cap, allocator_.envelope(), s,
+                            nav_.estimate(), dt);
     if (mode_switched_ && last_cycle_drove_) {
       transfer_.start(last_demand_, demand, modes_.gains().mode_blend_s);
     }
@@ -407,6 +412,7 @@ void ControlLoop::step() {
   snap_.position_held = sp.position_held && mode_ == ControlMode::kStationKeep;
   snap_.north_setpoint_m = sp.north_m;
   snap_.east_setpoint_m = sp.east_m;
+  snap_.weathervane = sp.weathervane;
   snap_.nav_sigma_m = nav_.estimate().horizontal_sigma_m;
   snap_.loop_period_s = dt;
   snapshot_.publish(snap_);

@@ -39,7 +39,8 @@ struct ControlSnapshot {
   bool position_held = false;  // station keeping: the NED setpoint below
   double north_setpoint_m = 0;
   double east_setpoint_m = 0;
-  double nav_sigma_m = 0;  // 1-sigma horizontal uncertainty of state.position_ned
+  bool weathervane = false;  // station keeping: the held heading follows the current
+  double nav_sigma_m = 0;    // 1-sigma horizontal uncertainty of state.position_ned
   double loop_period_s = 0;
 };
 

@@ -37,6 +37,7 @@ int InputMapping::pressed_actions(const PilotInput& prev, const PilotInput& cur,
       {cfg_.button_zero_thrust, ButtonAction::kZeroThrust},
       {cfg_.button_constant_thrust, ButtonAction::kConstantThrust},
       {cfg_.button_incremental_thrust, ButtonAction::kIncrementalThrust},
+      {cfg_.button_station_keep, ButtonAction::kStationKeep},
   };
   int n = 0;
   for (const auto& [button, action] : table) {

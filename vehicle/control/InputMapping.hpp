@@ -24,6 +24,7 @@ struct InputMappingConfig {
   int button_zero_thrust = 3;         // Y: incremental thrust lets go of what it holds
   int button_constant_thrust = 4;     // left bumper
   int button_incremental_thrust = 5;  // right bumper
+  int button_station_keep = 11;       // right stick press
   double dead_zone = 0.08;
   double expo = 0.3;
 };
@@ -49,6 +50,7 @@ enum class ButtonAction {
   kZeroThrust,
   kConstantThrust,
   kIncrementalThrust,
+  kStationKeep,
 };
 
 // Room for every action of one snapshot (each button at most once).

@@ -19,6 +19,7 @@ void ModeController::reset_gains() {
   pitch_.set_gains(g_.pitch);
   yaw_rate_.set_gains(g_.yaw_rate);
   station_.set_gains(g_.station);
+  vane_.set_gains(g_.weathervane);
 }
 
 void ModeController::capture(const core::VehicleState& s, const nav::NavEstimate& nav,
@@ -42,6 +43,7 @@ void ModeController::capture(const core::VehicleState& s, const nav::NavEstimate
   const Eigen::Vector3d f_ned = quat(s) * Eigen::Vector3d(last_w_[0], last_w_[1], last_w_[2]);
   if (!(was && holds_depth(from))) depth_.reset(was ? f_ned.z() : 0.0);
   if (mode == ControlMode::kStationKeep && !(was && from == ControlMode::kStationKeep)) {
+    vane_.reset();
     station_.capture(nav, was ? Eigen::Vector2d(f_ned.x(), f_ned.y()) : Eigen::Vector2d::Zero());
   }
   if (mode == ControlMode::kStationKeep) {
@@ -57,6 +59,7 @@ void ModeController::clear() {
   pitch_.reset();
   yaw_rate_.reset();
   station_ = StationKeeper(g_.station);
+  vane_.reset();
   depth_force_ned_ = 0;
   incremental_.zero();
   have_output_ = false;
@@ -81,10 +84,12 @@ void ModeController::depth_loop(const StickDemand& d, double gain, const core::V
 
 allocation::Wrench ModeController::compute(ControlMode mode, const StickDemand& d, double gain,
                                            const allocation::Wrench& cap,
+                                           const allocation::HorizontalCapacity& envelope,
                                            const core::VehicleState& s, const nav::NavEstimate& nav,
                                            double dt) {
   allocation::Wrench w = allocation::Wrench::Zero();
   depth_active_ = roll_active_ = yaw_active_ = station_active_ = false;
+  sp_.weathervane = false;
   att_ = quat(s);
   if (mode == ControlMode::kConstantThrust) {
     w = compute_constant_thrust(d, gain, cap, s, dt);
@@ -100,6 +105,18 @@ allocation::Wrench ModeController::compute(ControlMode mode, const StickDemand& 
     const double r = s.rates_body[2];
     level(s, dt, w);
 
+    // Station keeping turns the held heading into the current when the thrusters need it
+    // (Weathervane); the pilot's yaw stick overrides it while deflected.
+    // Its turn rate is fed forward into the yaw-rate demand, so the heading follows the
+    // turning setpoint instead of lagging it by rate / heading_kp.
+    double turn_rate = 0;
+    if (mode == ControlMode::kStationKeep && d.yaw == 0.0 && sp_.heading_held) {
+      const double turned = vane_.update(station_.integral_ne(), sp_.heading_rad, envelope, dt);
+      if (dt > 0) turn_rate = core::wrap_pi(turned - sp_.heading_rad) / dt;
+      sp_.heading_rad = turned;
+      sp_.weathervane = vane_.engaged();
+    }
+
     // Yaw: the stick commands a rate; released, the heading is captured and held.
     yaw_active_ = true;
     double rate_sp = 0;
@@ -112,7 +129,7 @@ allocation::Wrench ModeController::compute(ControlMode mode, const StickDemand& 
         sp_.heading_held = true;
       }
       if (sp_.heading_held) {
-        rate_sp = std::clamp(g_.heading_kp * core::wrap_pi(sp_.heading_rad - e[2]),
+        rate_sp = std::clamp(g_.heading_kp * core::wrap_pi(sp_.heading_rad - e[2]) + turn_rate,
                              -g_.max_yaw_rate, g_.max_yaw_rate);
       }
     }

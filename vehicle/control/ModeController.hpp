@@ -8,6 +8,7 @@
 #include "vehicle/control/InputMapping.hpp"
 #include "vehicle/control/Pid.hpp"
 #include "vehicle/control/StationKeeper.hpp"
+#include "vehicle/control/Weathervane.hpp"
 #include "vehicle/core/VehicleState.hpp"
 #include "vehicle/nav/NavEstimate.hpp"
 
@@ -25,6 +26,7 @@ struct ModeGains {
   double incremental_full_scale_s = 2.0;  // incremental thrust: full stick = full capacity in this
   double mode_blend_s = 1.0;  // a mode switch blends the old wrench into the new over this
   StationKeepGains station{};
+  WeathervaneGains weathervane{};
 };
 
 // What a mode holds, for telemetry and for bumpless switching.
@@ -36,6 +38,7 @@ struct Setpoints {
   bool position_held = false;
   double north_m = 0;
   double east_m = 0;
+  bool weathervane = false;  // the held heading follows the current (station keeping)
 };
 
 // Turns the pilot's shaped sticks, the measured state and the navigation estimate into a body
@@ -59,13 +62,16 @@ class ModeController {
   void capture(const core::VehicleState& s, const nav::NavEstimate& nav, ControlMode mode);
   void clear();
 
+  // envelope: the horizontal force the thrusters can hold per body direction (weathervane).
   allocation::Wrench compute(ControlMode mode, const StickDemand& d, double gain,
-                             const allocation::Wrench& capacity, const core::VehicleState& s,
-                             const nav::NavEstimate& nav, double dt);
+                             const allocation::Wrench& capacity,
+                             const allocation::HorizontalCapacity& envelope,
+                             const core::VehicleState& s, const nav::NavEstimate& nav, double dt);
   void back_calculate(const allocation::Wrench& achieved, double dt);
   [[nodiscard]] const Setpoints& setpoints() const { return sp_; }
   [[nodiscard]] const ModeGains& gains() const { return g_; }
   [[nodiscard]] const StationKeeper& station_keeper() const { return station_; }
+  [[nodiscard]] const Weathervane& weathervane() const { return vane_; }
 
   // Incremental thrust: entering holds the demand the vehicle had (bumpless); the pilot's
   // button, a mode change, disarm and the failsafes zero it.
@@ -99,6 +105,7 @@ class ModeController {
   ModeGains g_;
   Pid depth_, roll_, pitch_, yaw_rate_;
   StationKeeper station_;
+  Weathervane vane_;
   Setpoints sp_;
   IncrementalThrust incremental_;
   Eigen::Quaterniond att_ = Eigen::Quaterniond::Identity();  // attitude of the last compute

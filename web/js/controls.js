@@ -1,6 +1,8 @@
 // Pilot controls: arm, disarm, mode, take/release the pilot lease, and the command status line.
 
-export const MODES = Object.freeze(['manual', 'stabilize', 'depth_hold', 'constant_thrust', 'incremental_thrust']);
+export const MODES = Object.freeze([
+  'manual', 'stabilize', 'depth_hold', 'station_keep', 'constant_thrust', 'incremental_thrust',
+]);
 
 export class Controls {
   constructor(doc, client) {

@@ -29,9 +29,9 @@ export function readouts(t) {
     'tel-seq': Number.isFinite(t.seq) ? String(t.seq) : '\u2014',
     // gain and setpoints are sent by scorpiond beyond the fields docs/protocol.md lists.
     gain: fixed(Number.isFinite(t.gain) ? t.gain * 100 : NaN, 0),
-    // A captured depth setpoint is only acted on in depth_hold; manual uses no setpoints.
+    // A captured depth setpoint is only acted on in depth_hold and station_keep.
     'depth-sp':
-      t.mode === 'depth_hold' && t.setpoints?.depth_held ? `${fixed(t.setpoints.depth_m, 2)} m` : 'off',
+      HOLDS_DEPTH.has(t.mode) && t.setpoints?.depth_held ? `${fixed(t.setpoints.depth_m, 2)} m` : 'off',
     'heading-sp':
       t.mode !== 'manual' && t.setpoints?.heading_held
       ? `${fixed(wrapDeg360(t.setpoints.heading_deg), 1)}\u00b0`
@@ -40,13 +40,24 @@ export function readouts(t) {
   };
 }
 
-/** What the active mode is holding, for the mode selector: depth, heading or held thrust. */
+const HOLDS_DEPTH = new Set(['depth_hold', 'station_keep']);
+const HOLDS_HEADING = new Set(['stabilize', 'depth_hold', 'station_keep']);
+
+/** What the active mode is holding, for the mode selector: position, depth, heading or thrust. */
 export function setpointLabel(t) {
   const sp = t.setpoints ?? {};
   const parts = [];
-  if (t.mode === 'depth_hold') parts.push(sp.depth_held ? `depth ${fixed(sp.depth_m, 2)} m` : 'depth: moving');
-  if (t.mode === 'stabilize' || t.mode === 'depth_hold') {
+  if (t.mode === 'station_keep') {
+    parts.push(
+      sp.position_held
+        ? `pos N ${fixed(sp.north_m, 2)} E ${fixed(sp.east_m, 2)} m \u00b1${fixed(sp.nav_sigma_m, 2)}`
+        : 'pos: no estimate',
+    );
+  }
+  if (HOLDS_DEPTH.has(t.mode)) parts.push(sp.depth_held ? `depth ${fixed(sp.depth_m, 2)} m` : 'depth: moving');
+  if (HOLDS_HEADING.has(t.mode)) {
     parts.push(sp.heading_held ? `hdg ${fixed(wrapDeg360(sp.heading_deg), 1)}\u00b0` : 'hdg: turning');
+    if (t.mode === 'station_keep' && sp.weathervane) parts.push('weathervane: bow into the current');
   }
   if (t.mode === 'incremental_thrust') {
     const h = Array.isArray(t.wrench?.incremental_held) ? t.wrench.incremental_held : [];

@@ -7,7 +7,8 @@ scorpion_add_unit_test(
   BoxQpSolverTest.cpp
   BvlsAllocatorTest.cpp
   BaselineAllocatorTest.cpp
-  AllocatorNoHeapTest.cpp)
+  AllocatorNoHeapTest.cpp
+  HorizontalCapacityTest.cpp)
 target_compile_definitions(unit_allocation
                            PRIVATE SCORPION_T200_DATA_DIR="${PROJECT_SOURCE_DIR}/vehicle/allocation/data/t200")
 
@@ -24,4 +25,15 @@ add_test(NAME unit.allocation.scipy_bvls
                  --work-dir "${CMAKE_CURRENT_BINARY_DIR}/scipy_bvls")
 set_tests_properties(unit.allocation.scipy_bvls PROPERTIES
                      SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS unit
+                     ENVIRONMENT "PYTHONPATH=${SCORPION_SCIPY_DIR}")
+
+# The same independence for the horizontal force envelope: an exact LP in scipy (HiGHS).
+add_executable(alloc_envelope_cases EnvelopeCaseEmitter.cpp)
+target_link_libraries(alloc_envelope_cases PRIVATE scorpion_vehicle scorpion_warnings)
+add_test(NAME unit.allocation.scipy_envelope
+         COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/check_envelope_against_scipy.py"
+                 --emitter "$<TARGET_FILE:alloc_envelope_cases>" --scipy-dir "${SCORPION_SCIPY_DIR}"
+                 --work-dir "${CMAKE_CURRENT_BINARY_DIR}/scipy_envelope")
+set_tests_properties(unit.allocation.scipy_envelope PROPERTIES
+                     SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS unit
                      ENVIRONMENT "PYTHONPATH=${SCORPION_SCIPY_DIR}")
