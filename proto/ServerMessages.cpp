@@ -94,6 +94,11 @@ json telemetry_json(const ControlSnapshot& s, std::uint64_t seq, const PilotInfo
                  {"blending", s.blending}};
   j["input"] = {{"age_s", s.input_age_s}, {"stale", s.input_stale}, {"seq", s.input_seq}};
   j["gain"] = s.gain;
+  j["loop"] = {{"period_p50_us", s.loop_p50_us},
+               {"period_p99_us", s.loop_p99_us},
+               {"period_max_us", s.loop_max_us},
+               {"overruns", s.loop_overruns},
+               {"windows", s.loop_windows}};
   j["setpoints"] = {
       {"depth_held", s.depth_held},       {"depth_m", s.depth_setpoint_m},
       {"heading_held", s.heading_held},   {"heading_deg", heading_deg(s.heading_setpoint_rad)},

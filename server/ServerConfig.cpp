@@ -84,6 +84,11 @@ const std::vector<Key>& keys() {
       bound(
           "control", "rate_hz", "number", 50, 400, "control loop rate",
           [](auto& c) -> auto& { return c.control.rate_hz; }),
+      bound(
+          "control", "realtime_priority", "integer", 0, 99,
+          "SCHED_FIFO priority of the control loop's thread (0 = the normal scheduler); "
+          "without the right (root or CAP_SYS_NICE) it runs normally and says so",
+          [](auto& c) -> auto& { return c.control.realtime_priority; }),
       live("s", bound(
                     "control", "input_timeout_s", "number", 0.1, 3.0,
                     "pilot input older than this makes the vehicle neutral and raises an alert",

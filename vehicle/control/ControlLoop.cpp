@@ -1,8 +1,12 @@
 #include "vehicle/control/ControlLoop.hpp"
 
+#include <pthread.h>
+#include <sched.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 
 namespace scorpion::vehicle::control {
 
@@ -18,6 +22,7 @@ ControlLoop::ControlLoop(const ControlLoopConfig& cfg, core::Clock& clock,
       nav_(cfg.nav),
       mode_(cfg.initial_mode),
       gain_(cfg.initial_gain),
+      timing_(static_cast<int>(cfg.rate_hz), static_cast<std::int64_t>(1e9 / cfg.rate_hz)),
       nominal_capacity_(allocation.axis_capacity()) {}
 
 ControlLoop::~ControlLoop() {
@@ -27,6 +32,21 @@ ControlLoop::~ControlLoop() {
 void ControlLoop::start() {
   if (running_.exchange(true)) return;
   thread_ = std::thread([this] { run(); });
+  if (cfg_.realtime_priority > 0) {
+    sched_param p{};
+    p.sched_priority = cfg_.realtime_priority;
+    if (const int err = pthread_setschedparam(thread_.native_handle(), SCHED_FIFO, &p); err != 0) {
+      realtime_ = false;
+      std::fprintf(stderr,
+                   "scorpiond: the control loop runs without real-time priority (SCHED_FIFO %d "
+                   "refused: %s); its period may jitter under video load. Run as root, grant "
+                   "CAP_SYS_NICE (setcap cap_sys_nice+ep scorpiond) or set "
+                   "control.realtime_priority to 0 to silence this.\n",
+                   cfg_.realtime_priority, std::strerror(err));
+    } else {
+      realtime_ = true;
+    }
+  }
 }
 
 void ControlLoop::stop() {
@@ -300,6 +320,14 @@ void ControlLoop::step() {
   const double dt = last_step_ns_ == 0
                         ? 1.0 / cfg_.rate_hz
                         : std::clamp(static_cast<double>(now - last_step_ns_) * 1e-9, 0.0, 0.05);
+  if (last_step_ns_ != 0 && timing_.add(now - last_step_ns_)) {
+    const LoopTiming::Summary& t = timing_.last();
+    snap_.loop_p50_us = t.p50_us;
+    snap_.loop_p99_us = t.p99_us;
+    snap_.loop_max_us = t.max_us;
+    snap_.loop_overruns = t.overruns;
+    snap_.loop_windows = timing_.windows();
+  }
   last_step_ns_ = now;
   ++cycle_;
 

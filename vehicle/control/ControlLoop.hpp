@@ -11,6 +11,7 @@
 #include "vehicle/control/ControlEvent.hpp"
 #include "vehicle/control/ControlLoopConfig.hpp"
 #include "vehicle/control/ControlSnapshot.hpp"
+#include "vehicle/control/LoopTiming.hpp"
 #include "vehicle/core/Clock.hpp"
 #include "vehicle/core/CommandQueue.hpp"
 #include "vehicle/core/EventRing.hpp"
@@ -44,6 +45,8 @@ class ControlLoop {
   [[nodiscard]] const core::LatestValue<ControlSnapshot>& snapshots() const { return snapshot_; }
   [[nodiscard]] const Events& events() const { return events_; }
   [[nodiscard]] const ControlLoopConfig& config() const { return cfg_; }
+  // The loop's thread got its SCHED_FIFO priority (after start()).
+  [[nodiscard]] bool realtime() const { return realtime_; }
   // The navigation estimate of the last step: for whoever steps the loop on its own thread
   // (the scenario runner); other threads read the snapshot.
   [[nodiscard]] const nav::NavEstimate& navigation() const { return nav_.estimate(); }
@@ -92,6 +95,7 @@ class ControlLoop {
   double gain_;
   std::int64_t last_step_ns_ = 0;
   std::uint64_t cycle_ = 0;
+  LoopTiming timing_;  // the measured period, summarised each second
   AllocationStage::Output result_{};
   // Bumpless mode switches: the wrench of the last driving cycle, and the blend from it.
   allocation::Wrench last_demand_ = allocation::Wrench::Zero();
@@ -101,6 +105,7 @@ class ControlLoop {
   allocation::Wrench nominal_capacity_ = allocation::Wrench::Zero();
 
   std::atomic<bool> running_{false};
+  bool realtime_ = false;
   std::thread thread_;
 };
 

@@ -9,6 +9,9 @@ namespace scorpion::vehicle::control {
 
 struct ControlLoopConfig {
   double rate_hz = 200;            // 50-400
+  // SCHED_FIFO priority of the loop's thread (1-99; 0 = the normal scheduler). Video encoding
+  // and rendering share the Pi's cores: a real-time loop keeps its period under that load.
+  int realtime_priority = 20;
   double input_timeout_s = 0.5;    // stale pilot input -> neutral
   double failsafe_disarm_s = 3.0;  // further stale time before disarming (0 = never)
   ControlMode initial_mode = ControlMode::kStabilize;

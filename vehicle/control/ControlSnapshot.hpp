@@ -42,6 +42,12 @@ struct ControlSnapshot {
   bool weathervane = false;  // station keeping: the held heading follows the current
   double nav_sigma_m = 0;    // 1-sigma horizontal uncertainty of state.position_ned
   double loop_period_s = 0;
+  // The measured period over the last completed window of about 1 s (LoopTiming).
+  double loop_p50_us = 0;
+  double loop_p99_us = 0;
+  double loop_max_us = 0;
+  int loop_overruns = 0;  // periods over 1.5x nominal in that window
+  std::uint64_t loop_windows = 0;
 };
 
 }  // namespace scorpion::vehicle::control
