@@ -6,7 +6,6 @@
 // scorpiond: real-time priority idle (no clients), real-time priority loaded, normal
 // scheduler loaded.
 //   node tests/bench/control/loop_jitter.mjs [seconds per phase]   (env SCORPIOND, CHROMIUM)
-import { spawn } from 'node:child_process';
 import { mkdtemp, rm, writeFile } from 'node:fs/promises';
 import { loadavg, tmpdir } from 'node:os';
 import path from 'node:path';
@@ -16,32 +15,13 @@ import { chromium } from 'playwright-core';
 import WebSocket from 'ws';
 
 import { openMjpeg } from '../../integration/lib/mjpeg.mjs';
+import { startServer } from '../../integration/lib/scorpiond.mjs';
 
 const REPO = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../../..');
-const SCORPIOND = process.env.SCORPIOND ?? path.join(REPO, 'build/release/server/scorpiond');
+process.env.SCORPIOND ??= path.join(REPO, 'build/release/server/scorpiond');
 const CHROMIUM = process.env.CHROMIUM ?? '/usr/bin/chromium';
 const SECONDS = Number(process.argv[2] ?? 30);
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
-
-function start(configPath) {
-  return new Promise((resolve, reject) => {
-    const proc = spawn(SCORPIOND, ['--port', '0', '--config', configPath], { stdio: ['ignore', 'pipe', 'pipe'] });
-    let out = '';
-    const timer = setTimeout(() => reject(new Error(`scorpiond printed no URL:\n${out}`)), 20000);
-    const onData = (d) => {
-      out += d.toString();
-      const m = out.match(/http:\/\/127\.0\.0\.1:(\d+)\//);
-      if (m && !proc.port) {
-        proc.port = Number(m[1]);
-        clearTimeout(timer);
-        resolve({ proc, port: proc.port, output: () => out });
-      }
-    };
-    proc.stdout.on('data', onData);
-    proc.stderr.on('data', onData);
-    proc.on('exit', (code) => !proc.port && reject(new Error(`scorpiond exited with ${code}:\n${out}`)));
-  });
-}
 
 function observer(port, onTelemetry) {
   const ws = new WebSocket(`ws://127.0.0.1:${port}/ws`);
@@ -86,7 +66,7 @@ async function phase(name, priority, loaded) {
   const dir = await mkdtemp(path.join(tmpdir(), 'scorpion-jitter-'));
   const config = path.join(dir, 'config.json');
   await writeFile(config, JSON.stringify({ control: { rate_hz: 400, realtime_priority: priority } }));
-  const server = await start(config);
+  const server = await startServer(['--config', config], { timeoutMs: 20000 });
   const c = collector();
   const sampler = observer(server.port, (t) => c.add(t));
   const closers = [() => sampler.close()];
@@ -140,8 +120,7 @@ async function phase(name, priority, loaded) {
   } finally {
     for (const close of closers) close();
     await context?.close();
-    server.proc.kill('SIGTERM');
-    await new Promise((r) => server.proc.once('exit', r));
+    await server.stop();
     await rm(dir, { recursive: true, force: true });
   }
 }

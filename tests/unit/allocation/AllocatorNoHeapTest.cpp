@@ -1,94 +1,20 @@
-// Counts every call of the global operator new while allocate() runs. The replacement
-// operators below serve the whole test program; they count only while counting is on.
+// Counts every call of the global operator new while allocate() runs (HeapCounter replaces
+// the global operator new of this test program; it counts only while a counter lives).
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
 #include <memory>
-#include <new>
 #include <random>
 
+#include "tests/unit/support/HeapCounter.hpp"
 #include "vehicle/allocation/AllocationSetup.hpp"
 #include "vehicle/allocation/BvlsAllocator.hpp"
 #include "vehicle/allocation/GroupScalingAllocator.hpp"
 #include "vehicle/allocation/PseudoInverseAllocator.hpp"
 
-// GCC sees free() on memory from the (replaced) operator new; here both ends are ours.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_news{0};
-
-void* counted_alloc(std::size_t n, std::size_t align) {
-  if (g_counting.load(std::memory_order_relaxed)) g_news.fetch_add(1, std::memory_order_relaxed);
-  if (n == 0) n = 1;
-  void* p = align > alignof(std::max_align_t)
-                ? std::aligned_alloc(align, (n + align - 1) / align * align)
-                : std::malloc(n);
-  return p;
-}
-}  // namespace
-
-void* operator new(std::size_t n) {
-  if (void* p = counted_alloc(n, 0)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) {
-  if (void* p = counted_alloc(n, 0)) return p;
-  throw std::bad_alloc();
-}
-void* operator new(std::size_t n, std::align_val_t a) {
-  if (void* p = counted_alloc(n, static_cast<std::size_t>(a))) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n, std::align_val_t a) {
-  if (void* p = counted_alloc(n, static_cast<std::size_t>(a))) return p;
-  throw std::bad_alloc();
-}
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
-  return counted_alloc(n, 0);
-}
-void* operator new[](std::size_t n, const std::nothrow_t&) noexcept {
-  return counted_alloc(n, 0);
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::align_val_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::align_val_t) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept {
-  std::free(p);
-}
-
 namespace scorpion::vehicle::allocation {
 namespace {
 
-class CountNews {
- public:
-  CountNews() {
-    g_news = 0;
-    g_counting = true;
-  }
-  ~CountNews() { g_counting = false; }
-  long count() const { return g_news.load(); }
-};
+using CountNews = scorpion::testing::HeapCounter;
 
 TEST(AllocatorNoHeap, TheCounterSeesAnAllocation) {
   long seen = 0;

@@ -1,5 +1,5 @@
 // Writes random allocation cases and our answers for check_bvls_against_scipy.py:
-//   alloc_scipy_cases <out_dir>   ->  <out_dir>/meta.json, <out_dir>/cases.csv
+//   alloc_bvls_cases <out_dir>   ->  <out_dir>/meta.json, <out_dir>/cases.csv
 // Set 0: demands uniform in +-scale * axis capacity per axis, 2000 per scale, nominal limits,
 // with every allocator's weighted error. Set 1: 1000 demands at scale 1 with a slew window
 // around a random previous command or a disabled thruster.
@@ -113,7 +113,7 @@ int main(int argc, char** argv) {
     ok = emit(1, 1.0, lim) && ok;
   }
   if (!ok || !csv || !meta) {
-    std::cerr << "alloc_scipy_cases: a solve did not converge or a file could not be written\n";
+    std::cerr << "alloc_bvls_cases: a solve did not converge or a file could not be written\n";
     return 1;
   }
   return 0;

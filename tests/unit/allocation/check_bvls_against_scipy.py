@@ -2,7 +2,7 @@
 """Checks BvlsAllocator against scipy's lsq_linear(method='bvls') and prints how it compares
 with the baselines.
 
-Runs alloc_scipy_cases, then for every case solves the same problem
+Runs alloc_bvls_cases, then for every case solves the same problem
     min ||W (B f - tau)||^2 + eps ||f||^2,  lo <= f <= hi
 as the least-squares problem A f ~ b with A = [W B; sqrt(eps) I], b = [W tau; 0].
 Fails unless every thrust agrees to 1e-6 * max(1, |f|), at least half of the cases have an
@@ -26,7 +26,7 @@ ALLOCATORS = (("bvls", "BVLS"), ("pinv", "pinv+clip"), ("group", "group (linear 
 
 def parse_args():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--emitter", required=True, help="path of the alloc_scipy_cases program")
+    p.add_argument("--emitter", required=True, help="path of the alloc_bvls_cases program")
     p.add_argument("--scipy-dir", required=True, help="directory that holds the scipy package")
     p.add_argument("--work-dir", required=True, help="where the cases are written")
     return p.parse_args()

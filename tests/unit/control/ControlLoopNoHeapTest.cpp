@@ -1,80 +1,14 @@
-// A program of its own: replaces the global operator new and counts every call while the
+// A program of its own (HeapCounter replaces its global operator new): counts every call while the
 // control loop steps in station keeping (estimator, station keeper, allocation, simulator),
 // in a gusty current with USBL fixes arriving, through a thruster failure and a mode change.
 // The steady state must not allocate at all.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
+#include "tests/unit/support/HeapCounter.hpp"
 #include "vehicle/backend/SimBackend.hpp"
 #include "vehicle/control/AllocationStage.hpp"
 #include "vehicle/control/ControlLoop.hpp"
 #include "vehicle/core/ManualClock.hpp"
-
-// GCC sees free() on memory from the (replaced) operator new; here both ends are ours.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_news{0};
-
-void* counted_alloc(std::size_t n, std::size_t align) {
-  if (g_counting.load(std::memory_order_relaxed)) g_news.fetch_add(1, std::memory_order_relaxed);
-  if (n == 0) n = 1;
-  return align > alignof(std::max_align_t)
-             ? std::aligned_alloc(align, (n + align - 1) / align * align)
-             : std::malloc(n);
-}
-}  // namespace
-
-void* operator new(std::size_t n) {
-  if (void* p = counted_alloc(n, 0)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) {
-  if (void* p = counted_alloc(n, 0)) return p;
-  throw std::bad_alloc();
-}
-void* operator new(std::size_t n, std::align_val_t a) {
-  if (void* p = counted_alloc(n, static_cast<std::size_t>(a))) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n, std::align_val_t a) {
-  if (void* p = counted_alloc(n, static_cast<std::size_t>(a))) return p;
-  throw std::bad_alloc();
-}
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
-  return counted_alloc(n, 0);
-}
-void* operator new[](std::size_t n, const std::nothrow_t&) noexcept {
-  return counted_alloc(n, 0);
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::align_val_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::align_val_t) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept {
-  std::free(p);
-}
 
 using namespace scorpion::vehicle;
 
@@ -115,33 +49,36 @@ TEST(ControlLoopNoHeap, StationKeepingStepsNeverAllocate) {
   ASSERT_EQ(snap.mode, control::ControlMode::kStationKeep);
   ASSERT_TRUE(snap.armed);
 
-  g_counting = true;
-  for (int i = 0; i < 6000; ++i) {
-    step(i > 2000 && i < 2400 ? 0.5 : 0.0);  // the pilot nudges the setpoint
-    if (i == 3000) sim.set_thruster_failed(1, true);
-    if (i == 3200) {
-      control::ControlCommand d;
-      d.kind = control::ControlCommand::Kind::kSetThrusterEnabled;
-      d.thruster = 1;
-      d.enabled = false;
-      command(d);
+  long news = 0;
+  {
+    scorpion::testing::HeapCounter heap;
+    for (int i = 0; i < 6000; ++i) {
+      step(i > 2000 && i < 2400 ? 0.5 : 0.0);  // the pilot nudges the setpoint
+      if (i == 3000) sim.set_thruster_failed(1, true);
+      if (i == 3200) {
+        control::ControlCommand d;
+        d.kind = control::ControlCommand::Kind::kSetThrusterEnabled;
+        d.thruster = 1;
+        d.enabled = false;
+        command(d);
+      }
+      if (i == 4000) {
+        control::ControlCommand m;
+        m.kind = control::ControlCommand::Kind::kSetMode;
+        m.mode = control::ControlMode::kDepthHold;
+        command(m);
+      }
+      if (i == 4500) {
+        control::ControlCommand m;
+        m.kind = control::ControlCommand::Kind::kSetMode;
+        m.mode = control::ControlMode::kStationKeep;
+        command(m);
+      }
     }
-    if (i == 4000) {
-      control::ControlCommand m;
-      m.kind = control::ControlCommand::Kind::kSetMode;
-      m.mode = control::ControlMode::kDepthHold;
-      command(m);
-    }
-    if (i == 4500) {
-      control::ControlCommand m;
-      m.kind = control::ControlCommand::Kind::kSetMode;
-      m.mode = control::ControlMode::kStationKeep;
-      command(m);
-    }
+    news = heap.count();
   }
-  g_counting = false;
   loop.snapshots().read(snap);
   EXPECT_EQ(snap.mode, control::ControlMode::kStationKeep);
   EXPECT_GT(loop.navigation().usbl_accepted, 50u);
-  EXPECT_EQ(g_news.load(), 0) << "heap allocations in 6000 control steps";
+  EXPECT_EQ(news, 0) << "heap allocations in 6000 control steps";
 }
