@@ -1,10 +1,11 @@
 // Station keeping through the real ControlLoop and SimBackend on a ManualClock: the mode is
-// refused without a position source, falls back to depth hold when the source dies, and every
-// mode switch is bumpless, at rest and in a current.
+// refused without a position source, falls back to depth hold when the source dies, every
+// mode switch is bumpless, at rest and in a current, and a thruster out makes it weathervane.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <memory>
+#include <numbers>
 #include <string>
 
 #include "vehicle/backend/SimBackend.hpp"
@@ -209,3 +210,43 @@ TEST_P(Bumpless, ModeSwitchChangesTheWrenchByAtMostTwoPercentOfCapacity) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllModePairs, Bumpless, ::testing::ValuesIn(all_switches()), name_of);
+
+// With a horizontal thruster out, the current across the weak side turns the vehicle (the
+// weathervane) and the position holds; the whole vehicle in the same current keeps its heading.
+TEST(StationKeepingLoop, AThrusterOutTurnsTheStrongSideIntoTheCurrent) {
+  for (const bool out : {true, false}) {
+    Rig rig("dvl", {0, -0.3, 0});  // the current sets west: the thrusters push east
+    if (out) {
+      rig.sim().set_thruster_failed(0, true);
+      ControlCommand d;
+      d.kind = ControlCommand::Kind::kSetThrusterEnabled;
+      d.thruster = 0;
+      d.enabled = false;
+      ASSERT_TRUE(rig.loop().submit(d));
+    }
+    rig.run(0.5);
+    rig.command(ControlCommand::Kind::kSetMode, ControlMode::kStationKeep);
+    rig.command(ControlCommand::Kind::kArm);
+    bool engaged = false;
+    for (int i = 0; i < 60; ++i) {
+      rig.run(1.0);
+      engaged = engaged || rig.snap().weathervane;
+    }
+    const auto s = rig.snap();
+    ASSERT_EQ(s.mode, ControlMode::kStationKeep);
+    const double turned_deg = std::abs(s.heading_setpoint_rad) * 180 / std::numbers::pi;
+    if (out) {
+      EXPECT_TRUE(engaged);
+      EXPECT_GT(turned_deg, 20.0);
+    } else {
+      EXPECT_FALSE(engaged);
+      EXPECT_LT(turned_deg, 1.0);
+    }
+    sim::TruthPose truth;
+    rig.sim().truth_pose().read(truth);
+    EXPECT_LT(std::hypot(truth.position_ned[0] - s.north_setpoint_m,
+                         truth.position_ned[1] - s.east_setpoint_m),
+              0.15)
+        << (out ? "thruster out" : "all thrusters");
+  }
+}
