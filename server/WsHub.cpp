@@ -46,6 +46,13 @@ void WsHub::broadcast(const nlohmann::json& msg) {
   }
 }
 
+void WsHub::broadcast_detections(const std::string& camera, const nlohmann::json& msg) {
+  const auto text = std::make_shared<const std::string>(msg.dump());
+  for (auto& [id, weak] : sessions_) {
+    if (auto s = weak.lock(); s && s->greeted()) s->send_detections(camera, text);
+  }
+}
+
 nlohmann::json WsHub::state_message() const {
   vehicle::control::ControlSnapshot snap;
   gateway_.snapshot(snap);

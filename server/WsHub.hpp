@@ -11,8 +11,9 @@ namespace scorpion::server {
 
 class WsSession;
 
-// Every WebSocket client: telemetry pushed at a fixed rate (serialised once for all, newest
-// wins per client), state changes and alerts broadcast at once and never dropped.
+// Every WebSocket client: telemetry pushed at a fixed rate and detections as cameras produce
+// them (serialised once for all, newest wins per client and per camera), state changes and
+// alerts broadcast at once and never dropped.
 class WsHub {
  public:
   WsHub(net::io_context& ioc, VehicleGateway& gateway, double telemetry_hz);
@@ -22,6 +23,8 @@ class WsHub {
   void join(const std::shared_ptr<WsSession>& s);
   void leave(std::uint64_t id);
   void broadcast(const nlohmann::json& msg);
+  // A camera's detections: a slow client gets the newest, never a backlog (nor a cut).
+  void broadcast_detections(const std::string& camera, const nlohmann::json& msg);
   // The current state message (armed, mode, pilot, link), sent to all or to one.
   [[nodiscard]] nlohmann::json state_message() const;
   void broadcast_state();

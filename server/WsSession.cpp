@@ -26,6 +26,11 @@ WsSession::WsSession(tcp::socket&& socket, WsHub& hub, VehicleGateway& gateway,
 
 void WsSession::run(Request req) {
   beast::get_lowest_layer(ws_).expires_never();
+  // A capped send buffer, as for MJPEG: whatever the kernel holds is a queue of stale
+  // telemetry and detections for a slow client, out of reach of the newest-wins slots.
+  error_code ec;
+  beast::get_lowest_layer(ws_).socket().set_option(
+      net::socket_base::send_buffer_size(kSendBufferBytes), ec);
   // Beast pings at half the idle timeout and drops a peer that stays silent for all of it, so a
   // closed tab, a pulled cable or a frozen browser frees its session within the timeout.
   websocket::stream_base::timeout t{};
@@ -257,11 +262,20 @@ void WsSession::send_reliable(std::shared_ptr<const std::string> msg) {
 }
 
 void WsSession::send_telemetry(std::shared_ptr<const std::string> msg) {
-  net::post(ws_.get_executor(), [self = shared_from_this(), msg = std::move(msg)]() mutable {
-    if (self->closing_ || !self->greeted_) return;
-    self->telemetry_ = std::move(msg);  // newest wins: an unsent older frame is simply replaced
-    self->do_write();
-  });
+  send_latest("telemetry", std::move(msg));
+}
+
+void WsSession::send_detections(const std::string& camera, std::shared_ptr<const std::string> msg) {
+  send_latest("detections/" + camera, std::move(msg));
+}
+
+void WsSession::send_latest(std::string slot, std::shared_ptr<const std::string> msg) {
+  net::post(ws_.get_executor(),
+            [self = shared_from_this(), slot = std::move(slot), msg = std::move(msg)]() mutable {
+              if (self->closing_ || !self->greeted_) return;
+              self->latest_[slot] = std::move(msg);  // newest wins: an unsent older one is replaced
+              self->do_write();
+            });
 }
 
 void WsSession::queue_reliable(std::shared_ptr<const std::string> msg) {
@@ -272,7 +286,7 @@ void WsSession::queue_reliable(std::shared_ptr<const std::string> msg) {
     // The client cannot keep up with messages that must not be dropped: cut it, say why.
     closing_ = true;
     reliable_.clear();
-    telemetry_.reset();
+    latest_.clear();
     ws_.async_close(websocket::close_reason(websocket::close_code::policy_error,
                                             "reliable backlog limit passed; reconnect"),
                     [self = shared_from_this()](error_code) { self->finish(); });
@@ -287,9 +301,12 @@ void WsSession::do_write() {
   writing_reliable_ = !reliable_.empty();
   if (writing_reliable_) {
     next = reliable_.front();
-  } else if (telemetry_) {
-    next = std::move(telemetry_);
-    telemetry_.reset();
+  } else if (!latest_.empty()) {
+    auto it = latest_.upper_bound(last_slot_);
+    if (it == latest_.end()) it = latest_.begin();
+    last_slot_ = it->first;
+    next = std::move(it->second);
+    latest_.erase(it);
   } else {
     return;
   }

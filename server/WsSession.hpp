@@ -1,6 +1,7 @@
 #pragma once
 
 #include <deque>
+#include <map>
 #include <memory>
 #include <string>
 
@@ -18,16 +19,24 @@ class WebRtcService;
 
 // One WebSocket client (pilot or observer). Owns itself through shared_from_this; all its
 // work runs on its strand. Writes are ordered: reliable messages (acks, alerts, state, errors)
-// first and never dropped, then the newest telemetry; a client whose reliable backlog passes
-// the limit is closed with 1008 rather than queued without bound.
+// first and never dropped, then the newest-wins slots in turn (telemetry, and detections per
+// camera): a newer message replaces the unsent one in its slot, so a slow client misses stale
+// frames instead of building a queue. A client whose reliable backlog passes the limit is
+// closed with 1008 rather than queued without bound.
 class WsSession : public std::enable_shared_from_this<WsSession> {
  public:
+  // 64 KiB (the kernel doubles it): an SDP offer or a burst of alerts fits, seconds of
+  // telemetry do not, and it still moves 30 MB/s at a 2 ms tether RTT.
+  static constexpr int kSendBufferBytes = 64 * 1024;
+
   WsSession(tcp::socket&& socket, WsHub& hub, VehicleGateway& gateway, const ServerConfig& cfg,
             std::uint64_t id, std::string peer, webrtc::WebRtcService* webrtc = nullptr);
 
   void run(Request req);
   void send_reliable(std::shared_ptr<const std::string> msg);
   void send_telemetry(std::shared_ptr<const std::string> msg);
+  // Detections of one camera: newest wins per camera, like telemetry.
+  void send_detections(const std::string& camera, std::shared_ptr<const std::string> msg);
   [[nodiscard]] std::uint64_t id() const { return id_; }
   [[nodiscard]] bool greeted() const { return greeted_; }
 
@@ -43,6 +52,8 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
   void answer(bool ok, const char* command, const std::string& message, const std::string& code,
               std::int64_t id);
   void queue_reliable(std::shared_ptr<const std::string> msg);
+  // Puts msg in its newest-wins slot (replacing an unsent one) and writes when idle.
+  void send_latest(std::string slot, std::shared_ptr<const std::string> msg);
   void do_write();
   void on_write(error_code ec, std::size_t n);
   void finish();
@@ -61,7 +72,10 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
   beast::flat_buffer buffer_;
   std::deque<std::shared_ptr<const std::string>> reliable_;
   std::size_t reliable_bytes_ = 0;
-  std::shared_ptr<const std::string> telemetry_;
+  // Newest-wins slots ("telemetry", "detections/<camera>"), written in turn after the slot
+  // written last, so one busy slot never starves the others.
+  std::map<std::string, std::shared_ptr<const std::string>> latest_;
+  std::string last_slot_;
   bool writing_ = false;
   bool writing_reliable_ = false;
   bool closing_ = false;

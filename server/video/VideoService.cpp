@@ -120,8 +120,8 @@ void VideoService::start(const std::vector<vehicle::vision::camera::CameraConfig
                       {"width", w},
                       {"height", h},
                       {"objects", std::move(objects)}};
-          net::post(ioc_, [this, alive, msg = std::move(msg)] {
-            if (!alive.expired()) hub_.broadcast(msg);
+          net::post(ioc_, [this, alive, id, msg = std::move(msg)] {
+            if (!alive.expired()) hub_.broadcast_detections(id, msg);
           });
         });
     pipe->start();
