@@ -20,6 +20,8 @@ add_library(scorpion_server STATIC
   video/CameraJson.cpp
   video/MjpegSession.cpp
   video/VideoService.cpp
+  recording/ByteRange.cpp
+  recording/DownloadSession.cpp
   recording/RecordingService.cpp
   webrtc/VideoStreams.cpp
   webrtc/WebRtcMessages.cpp

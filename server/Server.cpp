@@ -114,6 +114,17 @@ void Server::handle_http(const Request& req, RestApi::Respond respond) {
   respond(files_.serve(req));
 }
 
+void Server::start_stream(tcp::socket socket, const Request& req) {
+  if (!recording::RecordingService::is_download_request(req)) {
+    video_.start_stream(std::move(socket), req);
+    return;
+  }
+  // A keep-alive connection goes back to HTTP once the file is sent.
+  recordings_.start_download(std::move(socket), req, [this](tcp::socket s) {
+    std::make_shared<HttpSession>(std::move(s), *this)->run();
+  });
+}
+
 void Server::start_websocket(tcp::socket socket, Request req) {
   error_code ec;
   const auto remote = socket.remote_endpoint(ec);

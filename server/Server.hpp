@@ -32,13 +32,13 @@ class Server {
 
   void handle_http(const Request& req, RestApi::Respond respond);
   void start_websocket(tcp::socket socket, Request req);
-  // GET /video/<camera>.mjpg takes over its connection (see video::VideoService).
+  // GET /video/<camera>.mjpg and recording downloads take over their connection (see
+  // video::VideoService, recording::DownloadSession).
   [[nodiscard]] static bool is_stream_request(const Request& req) {
-    return video::VideoService::is_stream_request(req);
+    return video::VideoService::is_stream_request(req) ||
+           recording::RecordingService::is_download_request(req);
   }
-  void start_stream(tcp::socket socket, const Request& req) {
-    video_.start_stream(std::move(socket), req);
-  }
+  void start_stream(tcp::socket socket, const Request& req);
   video::VideoService& video() { return video_; }
   // WebRTC and recording branch off the cameras once video().start() has built them, and let
   // go of them before video().stop().

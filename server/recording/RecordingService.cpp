@@ -1,7 +1,6 @@
 #include "server/recording/RecordingService.hpp"
 
-#include <fstream>
-#include <iterator>
+#include <algorithm>
 
 #include "proto/FieldReader.hpp"
 #include "proto/ServerMessages.hpp"
@@ -58,6 +57,11 @@ RecordingService::RecordingService(net::io_context& ioc, webrtc::VideoStreams& s
 
 RecordingService::~RecordingService() {
   *alive_ = false;
+  stop_downloads();
+}
+
+void RecordingService::stop_downloads() {
+  disk_.join();
 }
 
 bool RecordingService::is_active(const std::string& name) const {
@@ -127,7 +131,11 @@ bool RecordingService::handle(const Request& req, const std::string& path, const
     return true;
   }
   if (method == "GET") {
-    download(req, name, respond);
+    // Downloads arrive through start_download (HttpSession hands them over before routing).
+    respond(download_error(req, name).value_or(
+        error(req, http::status::internal_server_error, "internal",
+              "recording downloads are streamed from their own connection; "
+              "this request reached the router instead")));
   } else {
     remove(req, name, respond);
   }
@@ -244,25 +252,41 @@ void RecordingService::on_failure(const std::string& camera, const std::string& 
   streams_.reaper().post([rec] { rec->stop(); });
 }
 
-void RecordingService::download(const Request& req, const std::string& name,
-                                const Respond& respond) {
-  const auto e = store_.find(name);
-  if (!e) {
-    respond(error(req, http::status::not_found, "not_found",
-                  "no recording '" + name + "' (GET /api/v1/recordings lists them)"));
+bool RecordingService::is_download_request(const Request& req) {
+  if (req.method() != http::verb::get) return false;
+  std::string path(req.target());
+  path.resize(std::min(path.find('?'), path.size()));
+  const std::string prefix = std::string(kBase) + "/";
+  if (path.size() <= prefix.size() || path.rfind(prefix, 0) != 0) return false;
+  const std::string name = path.substr(prefix.size());
+  return name != "active" && name.find('/') == std::string::npos;
+}
+
+std::optional<Response> RecordingService::download_error(const Request& req,
+                                                         const std::string& name) const {
+  if (auto why = vehicle::vision::stream::RecordingStore::check_name(name); !why.empty()) {
+    return error(req, http::status::bad_request, "bad_value",
+                 "'" + name + "' is not a recording name: a recording name " + why, "name");
+  }
+  if (!store_.find(name)) {
+    return error(req, http::status::not_found, "not_found",
+                 "no recording '" + name + "' (GET /api/v1/recordings lists them)");
+  }
+  return std::nullopt;
+}
+
+void RecordingService::start_download(tcp::socket socket, const Request& req,
+                                      DownloadSession::Resume resume) {
+  std::string target(req.target());
+  target.resize(std::min(target.find('?'), target.size()));
+  const std::string name = target.substr(kBase.size() + 1);
+  auto session =
+      std::make_shared<DownloadSession>(std::move(socket), disk_.get_executor(), std::move(resume));
+  if (auto err = download_error(req, name)) {
+    session->respond(std::move(*err));
     return;
   }
-  std::ifstream in(store_.path_of(name), std::ios::binary);
-  std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  Response res{http::status::ok, req.version()};
-  res.set(http::field::server, "scorpiond");
-  res.set(http::field::content_type, "video/x-matroska");
-  res.set(http::field::content_disposition, "attachment; filename=\"" + name + "\"");
-  res.set(http::field::cache_control, "no-store");
-  res.keep_alive(req.keep_alive());
-  res.body() = std::move(data);
-  res.prepare_payload();
-  respond(std::move(res));
+  session->send_file(req, store_.path_of(name), name);
 }
 
 void RecordingService::remove(const Request& req, const std::string& name, const Respond& respond) {

@@ -1,11 +1,14 @@
 #pragma once
 
+#include <boost/asio/thread_pool.hpp>
 #include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "server/Net.hpp"
+#include "server/recording/DownloadSession.hpp"
 #include "server/webrtc/VideoStreams.hpp"
 #include "vehicle/vision/stream/RecordingStore.hpp"
 
@@ -19,7 +22,8 @@ namespace scorpion::server::recording {
 //   GET    /api/v1/recordings            the files and the active recordings
 //   POST   /api/v1/recordings            {"camera":"front"[, "name":"dive1.mkv"]} starts one
 //   DELETE /api/v1/recordings/active     [?camera=front] stops one or all
-//   GET    /api/v1/recordings/{name}     downloads a file (video/x-matroska)
+//   GET    /api/v1/recordings/{name}     downloads a file (video/x-matroska), streamed from
+//                                        disk with Range support (see DownloadSession)
 //   DELETE /api/v1/recordings/{name}     deletes a file that is not being recorded
 // A recording that fails (disk full, disk stalled) stops itself and raises an alert; start
 // and stop raise info alerts so every console's record button follows. No pilot lease is
@@ -34,12 +38,20 @@ class RecordingService {
 
   // True when path is one of this service's (then it has answered through respond).
   bool handle(const Request& req, const std::string& path, const Respond& respond);
+  // GET /api/v1/recordings/<name>: the download takes over the connection (a file is never
+  // read into memory); resume hands a keep-alive connection back to HTTP afterwards.
+  [[nodiscard]] static bool is_download_request(const Request& req);
+  void start_download(tcp::socket socket, const Request& req, DownloadSession::Resume resume);
+  // Ends the disk reads of downloads in flight (their sessions then end on the network thread).
+  void stop_downloads();
   [[nodiscard]] nlohmann::json status_json() const;
 
  private:
   void start(const Request& req, const Respond& respond);
   void stop(const Request& req, const Respond& respond);
-  void download(const Request& req, const std::string& name, const Respond& respond);
+  // Why name cannot be downloaded (400, 404), or nullopt.
+  [[nodiscard]] std::optional<Response> download_error(const Request& req,
+                                                       const std::string& name) const;
   void remove(const Request& req, const std::string& name, const Respond& respond);
   void on_failure(const std::string& camera, const std::string& path, const std::string& code,
                   const std::string& message);
@@ -50,6 +62,7 @@ class RecordingService {
   VehicleGateway& gateway_;
   vehicle::vision::stream::RecordingStore store_;
   std::shared_ptr<bool> alive_ = std::make_shared<bool>(true);
+  net::thread_pool disk_{1};  // downloads' file reads: off the network thread
 };
 
 }  // namespace scorpion::server::recording

@@ -4,7 +4,7 @@
 // tmpfs in a private mount namespace) that stops the recording with an alert.
 import assert from 'node:assert/strict';
 import { execFileSync, spawn } from 'node:child_process';
-import { mkdtempSync, rmSync, statSync, writeFileSync } from 'node:fs';
+import { mkdtempSync, readFileSync, rmSync, statSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { test } from 'node:test';
@@ -88,6 +88,77 @@ test('REST: start, list, stop, download, delete; errors name the field', async (
     assert.deepEqual(c.schemaErrors, []);
   } finally {
     c.close();
+    await s.stop();
+    rmSync(dir, { recursive: true, force: true });
+  }
+});
+
+// curl as the client: {status, headers (lower-case names), file} for one GET into out.
+function curl(url, out, extra = []) {
+  const headerFile = `${out}.headers`;
+  const status = execFileSync('curl', ['-s', '-o', out, '-D', headerFile, '-w', '%{http_code}', ...extra, url],
+    { encoding: 'utf8' });
+  const headers = {};
+  for (const line of readFileSync(headerFile, 'utf8').split('\r\n').slice(1)) {
+    const i = line.indexOf(':');
+    if (i > 0) headers[line.slice(0, i).toLowerCase()] = line.slice(i + 1).trim();
+  }
+  return { status: Number(status), headers, file: out };
+}
+
+test('downloads stream from disk: whole file (cmp), a range (206), past the end (416), while recording', async () => {
+  const { dir, recDir, config } = setup();
+  const s = await startServer(['--config', config]);
+  try {
+    const start = await api(s.url, 'POST', '/recordings', { camera: 'front', name: 'dl.mkv' });
+    assert.equal(start.status, 201, start.text);
+    await sleep(2500);
+    const src = path.join(recDir, 'dl.mkv');
+    const url = s.url + '/api/v1/recordings/dl.mkv';
+
+    // Still being written: what is on disk at the time of the request, byte for byte.
+    const before = statSync(src).size;
+    const live = curl(url, path.join(dir, 'live.mkv'));
+    const after = statSync(src).size;
+    assert.equal(live.status, 200);
+    const got = readFileSync(live.file);
+    assert.equal(Number(live.headers['content-length']), got.length);
+    assert.ok(got.length >= before && got.length <= after, `${got.length} bytes of ${before}..${after}`);
+    assert.ok(readFileSync(src).subarray(0, got.length).equals(got), 'the live download is the file so far');
+
+    await sleep(3500);  // the test pattern is about 17 kB/s: past one 64 KiB chunk
+    assert.equal((await api(s.url, 'DELETE', '/recordings/active?camera=front')).status, 200);
+    const size = statSync(src).size;
+    assert.ok(size > 71_000, `${size} bytes recorded`);
+
+    const whole = curl(url, path.join(dir, 'whole.mkv'));
+    assert.equal(whole.status, 200);
+    assert.equal(whole.headers['content-type'], 'video/x-matroska');
+    assert.equal(whole.headers['accept-ranges'], 'bytes');
+    assert.equal(Number(whole.headers['content-length']), size);
+    execFileSync('cmp', [src, whole.file]);  // throws when they differ
+
+    const part = curl(url, path.join(dir, 'part.bin'), ['-r', '1000-70999']);
+    assert.equal(part.status, 206);
+    assert.equal(part.headers['content-range'], `bytes 1000-70999/${size}`);
+    assert.equal(Number(part.headers['content-length']), 70000);
+    assert.ok(readFileSync(src).subarray(1000, 71000).equals(readFileSync(part.file)));
+
+    const tail = curl(url, path.join(dir, 'tail.bin'), ['-H', 'Range: bytes=-100']);
+    assert.equal(tail.status, 206);
+    assert.ok(readFileSync(src).subarray(size - 100).equals(readFileSync(tail.file)));
+
+    const past = curl(url, path.join(dir, 'past.json'), ['-r', `${size}-`]);
+    assert.equal(past.status, 416);
+    assert.equal(past.headers['content-range'], `bytes */${size}`);
+    assert.equal(JSON.parse(readFileSync(past.file, 'utf8')).error.code, 'range_not_satisfiable');
+
+    // Keep-alive: two downloads and a REST call over one connection.
+    const two = execFileSync('curl', ['-s', '-o', '/dev/null', '-o', '/dev/null', '-o', '/dev/null', '-w', '%{http_code} %{num_connects}\n',
+      url, url, s.url + '/api/v1/recordings'], { encoding: 'utf8' }).trim().split('\n');
+    assert.deepEqual(two, ['200 1', '200 0', '200 0']);
+    assert.equal((await api(s.url, 'GET', '/recordings/none.mkv')).status, 404);
+  } finally {
     await s.stop();
     rmSync(dir, { recursive: true, force: true });
   }
