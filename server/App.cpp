@@ -43,6 +43,9 @@ struct App::Parts {
   vehicle::backend::SimBackend backend;
   vehicle::control::AllocationStage allocation;
   vehicle::control::ControlLoop loop;
+  // Before the server: its sockets and timers must go before the io_context they belong to.
+  // Server::shutdown() and the drain in run() leave no handler queued, so destroying the
+  // io_context destroys nothing that refers to the server.
   net::io_context ioc{1};
   Server server;
 };
@@ -73,11 +76,9 @@ int App::run() {
     // Thrusters first: the loop stops and its last write is neutral, whatever the sticks say.
     p.loop.stop();
     p.backend.deactivate();
-    p.server.detach_streams();  // WebRTC peers and recordings first: they branch off the cameras
-    p.server.video().stop();
     std::cout << "scorpiond: signal " << sig << ": thrusters neutral, backend deactivated; exiting"
               << std::endl;
-    p.server.stop();
+    p.server.shutdown();
     p.ioc.stop();
   });
 
@@ -87,6 +88,16 @@ int App::run() {
             << "scorpiond: console at http://" << host << ":" << p.server.port() << "/"
             << std::endl;
   p.ioc.run();
+  // Drain: the handlers of the connections shutdown() closed run now (with operation_aborted)
+  // and release their sessions, so nothing is left queued when the io_context goes; it returns
+  // as soon as no work is left.
+  p.ioc.restart();
+  p.ioc.run_for(std::chrono::seconds(2));
+  if (!p.ioc.stopped()) {
+    std::cerr << "scorpiond: some connections did not close within 2 s of the shutdown; "
+                 "leaving anyway"
+              << std::endl;
+  }
   p.loop.stop();
   p.backend.shutdown();
   return 0;

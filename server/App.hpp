@@ -7,7 +7,8 @@
 namespace scorpion::server {
 
 // scorpiond's life: build the backend, allocation, control loop and server from the
-// configuration; run until SIGINT/SIGTERM; then thrusters neutral first, and exit 0.
+// configuration; run until SIGINT/SIGTERM; then thrusters neutral first, the server shut
+// down in order and the io_context drained, and exit 0 (through main's normal return).
 class App {
  public:
   explicit App(const ServerConfig& cfg);

@@ -19,6 +19,14 @@ void HttpSession::run() {
                 beast::bind_front_handler(&HttpSession::do_read, shared_from_this()));
 }
 
+void HttpSession::shutdown() {
+  net::post(stream_.get_executor(), [self = shared_from_this()] {
+    error_code ec;
+    self->stream_.socket().shutdown(tcp::socket::shutdown_both, ec);
+    self->stream_.close();
+  });
+}
+
 void HttpSession::do_read() {
   parser_.emplace();
   parser_->body_limit(kBodyLimit);

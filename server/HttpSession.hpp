@@ -16,6 +16,8 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
  public:
   HttpSession(tcp::socket&& socket, Server& server);
   void run();
+  // Server shutdown: closes the connection on its strand (thread-safe).
+  void shutdown();
 
  private:
   void do_read();

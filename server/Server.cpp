@@ -82,12 +82,28 @@ void Server::start() {
   do_accept();
 }
 
-void Server::stop() {
-  video_.stop();
+void Server::shutdown() {
   error_code ec;
   acceptor_.close(ec);
   hub_.stop();
+  hub_.close_all();
+  for (auto& w : http_) {
+    if (auto s = w.lock()) s->shutdown();
+  }
+  http_.clear();
+  recordings_.stop_downloads();
+  // Peers and recordings branch off the cameras: they go while the cameras still play.
+  webrtc_.close_all();
+  streams_.detach();
+  video_.stop();
   gateway_.stop();
+}
+
+void Server::start_http(tcp::socket socket) {
+  auto s = std::make_shared<HttpSession>(std::move(socket), *this);
+  std::erase_if(http_, [](const auto& w) { return w.expired(); });
+  http_.push_back(s);
+  s->run();
 }
 
 void Server::do_accept() {
@@ -95,7 +111,7 @@ void Server::do_accept() {
     if (ec == net::error::operation_aborted) return;
     if (!ec) {
       socket.set_option(tcp::no_delay(true), ec);
-      std::make_shared<HttpSession>(std::move(socket), *this)->run();
+      start_http(std::move(socket));
     }
     do_accept();
   });
@@ -120,9 +136,8 @@ void Server::start_stream(tcp::socket socket, const Request& req) {
     return;
   }
   // A keep-alive connection goes back to HTTP once the file is sent.
-  recordings_.start_download(std::move(socket), req, [this](tcp::socket s) {
-    std::make_shared<HttpSession>(std::move(s), *this)->run();
-  });
+  recordings_.start_download(std::move(socket), req,
+                             [this](tcp::socket s) { start_http(std::move(s)); });
 }
 
 void Server::start_websocket(tcp::socket socket, Request req) {

@@ -20,6 +20,8 @@ namespace scorpion::server {
 
 // The network side of scorpiond: listener, HTTP sessions, REST, WebSocket hub. Runs on the
 // io_context's one thread; it reaches the control loop only through the VehicleGateway.
+class HttpSession;
+
 class Server {
  public:
   Server(net::io_context& ioc, const ServerConfig& cfg, vehicle::control::ControlLoop& loop,
@@ -27,7 +29,11 @@ class Server {
 
   // Binds and listens; throws std::runtime_error naming the address when that fails.
   void start();
-  void stop();
+  // Ends everything in order, on the network thread: no new connections, every connection
+  // closed (WebSocket, HTTP, MJPEG, downloads), WebRTC peers removed and reaped, recordings
+  // closed, pipelines at NULL with their threads joined, timers cancelled. Afterwards only the
+  // closing sockets' handlers are queued: run the io_context until it runs out of work.
+  void shutdown();
   [[nodiscard]] unsigned short port() const { return port_; }
 
   void handle_http(const Request& req, RestApi::Respond respond);
@@ -40,13 +46,13 @@ class Server {
   }
   void start_stream(tcp::socket socket, const Request& req);
   video::VideoService& video() { return video_; }
-  // WebRTC and recording branch off the cameras once video().start() has built them, and let
-  // go of them before video().stop().
+  // WebRTC and recording branch off the cameras once video().start() has built them (and let
+  // go of them in shutdown(), before the pipelines stop).
   void attach_streams();
-  void detach_streams() { streams_.detach(); }
 
  private:
   void do_accept();
+  void start_http(tcp::socket socket);
 
   net::io_context& ioc_;
   const ServerConfig& cfg_;
@@ -61,6 +67,7 @@ class Server {
   StaticFiles files_;
   unsigned short port_ = 0;
   std::uint64_t next_session_ = 1;
+  std::vector<std::weak_ptr<HttpSession>> http_;  // closed by shutdown()
 };
 
 }  // namespace scorpion::server

@@ -30,6 +30,12 @@ void WsHub::stop() {
   timer_.cancel();
 }
 
+void WsHub::close_all() {
+  for (auto& [id, weak] : sessions_) {
+    if (auto s = weak.lock()) s->shutdown();
+  }
+}
+
 void WsHub::join(const std::shared_ptr<WsSession>& s) {
   sessions_[s->id()] = s;
 }

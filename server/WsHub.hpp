@@ -20,6 +20,8 @@ class WsHub {
 
   void start();
   void stop();
+  // Server shutdown: every session closes its socket (their strands finish them).
+  void close_all();
   void join(const std::shared_ptr<WsSession>& s);
   void leave(std::uint64_t id);
   void broadcast(const nlohmann::json& msg);

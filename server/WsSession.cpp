@@ -330,6 +330,19 @@ void WsSession::on_write(error_code ec, std::size_t) {
   do_write();
 }
 
+void WsSession::shutdown() {
+  net::post(ws_.get_executor(), [self = shared_from_this()] {
+    self->closing_ = true;
+    self->reliable_.clear();
+    self->latest_.clear();
+    auto& tcp_stream = beast::get_lowest_layer(self->ws_);
+    error_code ec;
+    tcp_stream.socket().shutdown(tcp::socket::shutdown_both, ec);
+    tcp_stream.close();
+    self->finish();
+  });
+}
+
 void WsSession::finish() {
   if (finished_) return;
   finished_ = true;

@@ -37,6 +37,8 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
   void send_telemetry(std::shared_ptr<const std::string> msg);
   // Detections of one camera: newest wins per camera, like telemetry.
   void send_detections(const std::string& camera, std::shared_ptr<const std::string> msg);
+  // Server shutdown: closes the socket, which ends every pending operation (thread-safe).
+  void shutdown();
   [[nodiscard]] std::uint64_t id() const { return id_; }
   [[nodiscard]] bool greeted() const { return greeted_; }
 

@@ -21,6 +21,14 @@ DownloadSession::~DownloadSession() {
   if (fd_ >= 0) ::close(fd_);
 }
 
+void DownloadSession::shutdown() {
+  net::post(stream_.get_executor(), [self = shared_from_this()] {
+    error_code ec;
+    self->stream_.socket().shutdown(tcp::socket::shutdown_both, ec);
+    self->stream_.close();
+  });
+}
+
 void DownloadSession::respond(Response res) {
   simple_ = std::make_shared<Response>(std::move(res));
   const bool keep = simple_->keep_alive();

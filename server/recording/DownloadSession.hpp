@@ -27,6 +27,8 @@ class DownloadSession : public std::enable_shared_from_this<DownloadSession> {
   DownloadSession(tcp::socket&& socket, net::any_io_executor disk, Resume resume);
   ~DownloadSession();
 
+  // Server shutdown: closes the socket on its strand (thread-safe).
+  void shutdown();
   // Answers req with a ready response (an error) instead of a file.
   void respond(Response res);
   // Sends the file at path (already checked to be a recording) as name.

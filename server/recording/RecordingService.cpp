@@ -61,6 +61,10 @@ RecordingService::~RecordingService() {
 }
 
 void RecordingService::stop_downloads() {
+  for (auto& w : downloads_) {
+    if (auto d = w.lock()) d->shutdown();
+  }
+  downloads_.clear();
   disk_.join();
 }
 
@@ -282,6 +286,8 @@ void RecordingService::start_download(tcp::socket socket, const Request& req,
   const std::string name = target.substr(kBase.size() + 1);
   auto session =
       std::make_shared<DownloadSession>(std::move(socket), disk_.get_executor(), std::move(resume));
+  std::erase_if(downloads_, [](const auto& w) { return w.expired(); });
+  downloads_.push_back(session);
   if (auto err = download_error(req, name)) {
     session->respond(std::move(*err));
     return;

@@ -42,7 +42,7 @@ class RecordingService {
   // read into memory); resume hands a keep-alive connection back to HTTP afterwards.
   [[nodiscard]] static bool is_download_request(const Request& req);
   void start_download(tcp::socket socket, const Request& req, DownloadSession::Resume resume);
-  // Ends the disk reads of downloads in flight (their sessions then end on the network thread).
+  // Server shutdown: closes the downloads in flight and joins the disk thread.
   void stop_downloads();
   [[nodiscard]] nlohmann::json status_json() const;
 
@@ -62,6 +62,7 @@ class RecordingService {
   VehicleGateway& gateway_;
   vehicle::vision::stream::RecordingStore store_;
   std::shared_ptr<bool> alive_ = std::make_shared<bool>(true);
+  std::vector<std::weak_ptr<DownloadSession>> downloads_;
   net::thread_pool disk_{1};  // downloads' file reads: off the network thread
 };
 

@@ -116,6 +116,10 @@ void MjpegSession::on_write(error_code ec, std::size_t n) {
   pump();
 }
 
+void MjpegSession::shutdown() {
+  net::post(socket_.get_executor(), [self = shared_from_this()] { self->close(); });
+}
+
 void MjpegSession::close() {
   if (closed_) return;
   closed_ = true;

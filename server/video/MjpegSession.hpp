@@ -30,6 +30,8 @@ class MjpegSession : public std::enable_shared_from_this<MjpegSession> {
                std::string peer, const vehicle::core::Clock& clock);
   ~MjpegSession();
   void run(const Request& req);
+  // Server shutdown: closes the viewer's socket on its strand (thread-safe).
+  void shutdown();
 
  private:
   void pump();

@@ -130,6 +130,10 @@ void VideoService::start(const std::vector<vehicle::vision::camera::CameraConfig
 
 void VideoService::stop() {
   alive_.reset();
+  for (auto& w : viewers_) {
+    if (auto v = w.lock()) v->shutdown();
+  }
+  viewers_.clear();
   for (auto& f : feeds_) {
     if (auto* p = f->pipeline()) p->stop();
   }
@@ -179,8 +183,11 @@ void VideoService::start_stream(tcp::socket socket, const Request& req) {
     });
     return;
   }
-  std::make_shared<MjpegSession>(std::move(socket), feed, wants_overlay(req), peer, clock_)
-      ->run(req);
+  auto viewer =
+      std::make_shared<MjpegSession>(std::move(socket), feed, wants_overlay(req), peer, clock_);
+  std::erase_if(viewers_, [](const auto& w) { return w.expired(); });
+  viewers_.push_back(viewer);
+  viewer->run(req);
 }
 
 void VideoService::handle_http(const Request& req, Respond respond) {

@@ -23,6 +23,8 @@ namespace scorpion::server::video {
 // cannot be built is listed as failed with the reason; the server goes on), serves MJPEG,
 // snapshots and the cameras REST API, turns camera events into alerts and detections into
 // `detections` messages on /ws. Pipeline threads only post to the io_context.
+class MjpegSession;
+
 class VideoService {
  public:
   using Respond = std::function<void(Response)>;
@@ -34,6 +36,7 @@ class VideoService {
   void start(const std::vector<vehicle::vision::camera::CameraConfig>& cameras,
              const vehicle::vision::camera::SyntheticViewFactory& views,
              vehicle::vision::camera::SyntheticFeed::PoseSource pose);
+  // Closes the MJPEG viewers, then stops every pipeline and joins its threads; idempotent.
   void stop();
 
   // GET /video/<id>.mjpg: this request takes over the connection.
@@ -58,6 +61,7 @@ class VideoService {
   VehicleGateway& gateway_;
   const vehicle::core::Clock& clock_;
   std::vector<std::shared_ptr<CameraFeed>> feeds_;
+  std::vector<std::weak_ptr<MjpegSession>> viewers_;  // closed by stop()
   std::shared_ptr<bool> alive_ = std::make_shared<bool>(true);
 };
 

@@ -1,5 +1,9 @@
 #include "server/webrtc/VideoStreams.hpp"
 
+#include <chrono>
+#include <iostream>
+#include <thread>
+
 #include "vehicle/vision/stream/GstElements.hpp"
 
 namespace scorpion::server::webrtc {
@@ -46,6 +50,27 @@ void VideoStreams::attach(std::vector<vehicle::vision::stream::CameraTap> camera
 }
 
 void VideoStreams::detach() {
+  // A removed peer leaves through an idle probe on its tee pad, which fires on the encoder's
+  // streaming thread once the buffer in flight has passed (possibly after remove() returned);
+  // the reaper job it posts then releases the tee's pad and counts the release in the fanout.
+  // So the cameras keep playing, and the fanouts, encoders and tees stay, until every removal
+  // has been reaped; destroying them first lets that job touch a freed tee or fanout.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+  for (;;) {
+    reaper_.drain();
+    std::string leaving;
+    for (const auto& [id, s] : streams_) {
+      const auto* f = s->fanout_if_any();
+      if (f != nullptr && f->released() + f->size() < f->created()) leaving += " " + id;
+    }
+    if (leaving.empty()) break;
+    if (std::chrono::steady_clock::now() > deadline) {
+      std::cerr << "scorpiond: WebRTC peers of camera(s)" << leaving
+                << " still leaving after 2 s; tearing the streams down anyway" << std::endl;
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
   streams_.clear();
   reaper_.drain();
 }

@@ -25,7 +25,9 @@ class VideoStreams {
   ~VideoStreams();
 
   void attach(std::vector<vehicle::vision::stream::CameraTap> cameras);
-  // Ends every viewer and recording of the attached cameras (before their pipelines stop).
+  // Ends every viewer and recording of the attached cameras (before their pipelines stop):
+  // waits until every peer already removed has been reaped (at most 2 s), then takes the
+  // streams down. Remove the peers first (WebRtcService::close_all).
   void detach();
 
   // nullptr when there is no such camera.

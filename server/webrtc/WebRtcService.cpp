@@ -127,6 +127,11 @@ void WebRtcService::session_closed(std::uint64_t session) {
   stop(session, "");
 }
 
+void WebRtcService::close_all() {
+  std::lock_guard lock(mutex_);
+  while (!viewers_.empty()) stop(viewers_.begin()->first, "");
+}
+
 json WebRtcService::status_json() {
   std::lock_guard lock(mutex_);
   json cams = json::array();

@@ -34,6 +34,8 @@ class WebRtcService {
   std::optional<proto::FieldError> handle(std::uint64_t session, const Message& msg,
                                           const Send& send);
   void session_closed(std::uint64_t session);
+  // Server shutdown: removes every peer of every session (VideoStreams::detach waits for them).
+  void close_all();
 
   // {"cameras":[{"camera","peers":[{"session","peer","state","rtp_bytes"}],"created",
   //  "released","keyframes_forced"}],"ice_addresses":[...]}
