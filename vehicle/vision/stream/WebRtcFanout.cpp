@@ -2,6 +2,8 @@
 
 #include <gst/video/video.h>
 
+#include <chrono>
+#include <cstdio>
 #include <stdexcept>
 
 namespace scorpion::vehicle::vision::stream {
@@ -35,7 +37,26 @@ WebRtcFanout::~WebRtcFanout() {
     for (const auto& [id, l] : peers_) ids.push_back(id);
   }
   for (auto id : ids) remove(id);
+  // An idle probe fires on the streaming thread once the buffer in flight has passed, possibly
+  // after remove() returned: wait for every one, or its reaper job would touch a freed tee.
+  {
+    std::unique_lock lock(mutex_);
+    if (!removed_.wait_for(lock, std::chrono::seconds(2), [this] { return pending_ == 0; })) {
+      std::fprintf(stderr,
+                   "scorpiond: %d WebRTC peer removal(s) still waiting for their idle probe "
+                   "after 2 s (a stalled encoder thread); the camera's pipeline may leak them\n",
+                   pending_);
+    }
+  }
   reaper_.drain();
+}
+
+void WebRtcFanout::removal_done() {
+  {
+    std::lock_guard lock(mutex_);
+    --pending_;
+  }
+  removed_.notify_all();
 }
 
 std::shared_ptr<WebRtcPeer> WebRtcFanout::add(PeerCallbacks callbacks) {
@@ -85,6 +106,7 @@ bool WebRtcFanout::remove(std::uint64_t peer_id) {
     if (it == peers_.end()) return false;
     link = it->second;
     peers_.erase(it);
+    ++pending_;
   }
   link.peer->silence();
   auto* r =
@@ -106,6 +128,7 @@ GstPadProbeReturn WebRtcFanout::on_idle(GstPad* pad, GstPadProbeInfo*, gpointer 
   // The peer object stays alive until its elements are gone: their probes point at it.
   r->reaper->retire(r->pipeline, std::move(elements),
                     [peer = r->peer, released = r->released] { released->fetch_add(1); });
+  r->fanout->removal_done();
   delete r;
   return GST_PAD_PROBE_REMOVE;
 }

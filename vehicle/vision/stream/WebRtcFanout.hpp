@@ -3,6 +3,7 @@
 #include <gst/gst.h>
 
 #include <atomic>
+#include <condition_variable>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -24,7 +25,7 @@ class WebRtcFanout {
  public:
   WebRtcFanout(GstElement* pipeline, H264Encoder& encoder, ElementReaper& reaper,
                std::vector<std::string> ice_addresses);
-  ~WebRtcFanout();  // removes every peer and waits for the reaper
+  ~WebRtcFanout();  // removes every peer, waits for their idle probes, then for the reaper
   WebRtcFanout(const WebRtcFanout&) = delete;
   WebRtcFanout& operator=(const WebRtcFanout&) = delete;
 
@@ -47,6 +48,7 @@ class WebRtcFanout {
   };
   static GstPadProbeReturn on_upstream_event(GstPad* pad, GstPadProbeInfo* info, gpointer self);
   static GstPadProbeReturn on_idle(GstPad* pad, GstPadProbeInfo* info, gpointer data);
+  void removal_done();  // an idle probe has handed its peer to the reaper
 
   GstElement* pipeline_;
   H264Encoder& encoder_;
@@ -54,6 +56,8 @@ class WebRtcFanout {
   std::vector<std::string> ice_addresses_;
   mutable std::mutex mutex_;
   std::map<std::uint64_t, Link> peers_;
+  int pending_ = 0;  // removals whose idle probe has not fired yet
+  std::condition_variable removed_;
   std::uint64_t next_id_ = 1;
   std::atomic<std::uint64_t> created_{0};
   std::atomic<std::uint64_t> released_{0};
