@@ -8,7 +8,7 @@
 namespace scorpion::vehicle::control {
 
 struct ControlLoopConfig {
-  double rate_hz = 200;            // 50-400
+  double rate_hz = 200;  // 50-400
   // SCHED_FIFO priority of the loop's thread (1-99; 0 = the normal scheduler). Video encoding
   // and rendering share the Pi's cores: a real-time loop keeps its period under that load.
   int realtime_priority = 20;
