@@ -2,6 +2,7 @@
 // run with one Chromium. Each frame carries its capture time (UTC ms) drawn as blocks
 // (vehicle/vision/stream/FrameStamp); the page reads it back out of the decoded picture at
 // requestVideoFrameCallback and subtracts it from Date.now(). Same machine, same clock.
+// Then MJPEG through the console's own reader, from the part's capture time to the drawn frame.
 //   node tests/bench/webrtc/latency.mjs [frames]   (env SCORPIOND, BARE, CHROMIUM)
 import { spawn } from 'node:child_process';
 import { cp, mkdtemp, rm, writeFile } from 'node:fs/promises';
@@ -171,6 +172,41 @@ try {
   console.log(row('bare webrtcbin', viaBare));
   console.log(`scorpiond steps (ms after webrtc_start): ${JSON.stringify(viaServer.marks, (k, v) => (typeof v === 'number' ? Math.round(v) : v))}`);
   console.log(`ratio of medians ${(median(viaServer.lat) / median(viaBare.lat)).toFixed(2)}`);
+
+  // MJPEG through the console itself: a 640x360@30 test camera, the console's MJPEG reader
+  // (fetch, part parsing, createImageBitmap, canvas). Its #video-main[data-latency-ms] is the
+  // time from the frame's capture (X-Capture-Time-Us) to the moment it is drawn, per frame.
+  const mjpegConfig = path.join(dir, 'mjpeg.json');
+  await writeFile(mjpegConfig, JSON.stringify({
+    server: { web_root: webRoot },
+    cameras: { front: { kind: 'test', pattern: 'smpte', width: 640, height: 360, fps: 30 } },
+    recording: { dir: path.join(dir, 'rec') },
+  }));
+  const mjpegServer = await startScorpiond(mjpegConfig);
+  try {
+    await page.goto(`http://127.0.0.1:${mjpegServer.port}/?video=mjpeg`);
+    const viaMjpeg = await page.evaluate((n) => new Promise((resolve) => {
+      const el = document.getElementById('video-main');
+      const lat = [];
+      let lastSeq = null;
+      const t0 = performance.now();
+      let firstFrameMs = null;
+      const tick = () => {
+        const seq = el.dataset.seq;
+        if (seq !== undefined && seq !== lastSeq && el.dataset.transport === 'mjpeg') {
+          if (firstFrameMs === null) firstFrameMs = performance.now() - t0;
+          else lat.push(Number(el.dataset.latencyMs));
+          lastSeq = seq;
+        }
+        if (lat.length >= n) resolve({ lat, firstFrameMs, unreadable: 0 });
+        else requestAnimationFrame(tick);
+      };
+      tick();
+    }), FRAMES);
+    console.log(row('scorpiond MJPEG', viaMjpeg));
+  } finally {
+    mjpegServer.child.kill('SIGTERM');
+  }
 } finally {
   await context.close().catch(() => {});
   server.child.kill('SIGKILL');
