@@ -32,7 +32,7 @@ vehicle::sim::SimConfig sim_config(const ServerConfig& cfg) {
 
 struct App::Parts {
   explicit Parts(const ServerConfig& cfg)
-      : layout(vehicle::allocation::vectored_6dof_layout()),
+      : layout(cfg.thrusters),
         backend(sim_config(cfg), clock, layout),
         allocation(layout, cfg.allocation),
         loop(cfg.control, clock, backend, allocation),

@@ -9,6 +9,7 @@ add_library(scorpion_server STATIC
   Server.cpp
   ServerConfig.cpp
   StaticFiles.cpp
+  ThrusterLayoutJson.cpp
   ThrusterPanel.cpp
   VehicleGateway.cpp
   WsHub.cpp

@@ -100,7 +100,7 @@ RestApi::RestApi(VehicleGateway& gateway, WsHub& hub, const ServerConfig& cfg,
       video_(video),
       webrtc_(webrtc),
       recordings_(recordings),
-      dry_run_(vehicle::allocation::vectored_6dof_layout(), cfg.allocation) {}
+      dry_run_(cfg.thrusters, cfg.allocation) {}
 
 void RestApi::solve_allocation(const Request& req, const json& body, const Respond& respond) {
   proto::FieldReader r(body);

@@ -7,6 +7,7 @@
 #include <type_traits>
 #include <utility>
 
+#include "server/ThrusterLayoutJson.hpp"
 #include "server/video/CameraJson.hpp"
 
 namespace scorpion::server {
@@ -183,6 +184,11 @@ const std::vector<Key>& keys() {
       live("N m/rad", bound(
                           "pid", "yaw_rate_ki", "number", 0, 100, "yaw-rate PID: integral",
                           [](auto& c) -> auto& { return c.control.gains.yaw_rate.ki; })),
+      bound(
+          "allocation", "bus_voltage_v", "number", 10, 20,
+          "thruster supply voltage: the T200 limits and currents are interpolated from the "
+          "measured tables at 10-20 V (the simulator supplies the same bus)",
+          [](auto& c) -> auto& { return c.allocation.bus_voltage_v; }),
       live("A", bound(
                     "allocation", "current_budget_a", "number", 1, 500,
                     "total current all thrusters may draw together (the converters' limit)",
@@ -330,6 +336,10 @@ void apply_config_json(const json& j, ServerConfig& cfg, const std::string& orig
       cfg.cameras = video::cameras_from_json(body, origin);
       continue;
     }
+    if (section == "thrusters") {  // an array of thrusters in output order
+      cfg.thrusters = thruster_layout_from_json(body, origin);
+      continue;
+    }
     if (!body.is_object()) fail(section, body, "a section must be an object of keys");
     for (const auto& [name, value] : body.items()) {
       const Key* key = nullptr;
@@ -372,6 +382,7 @@ std::string config_reference() {
       << ")\n";
   }
   o << video::camera_keys_reference();
+  o << thruster_keys_reference();
   return o.str();
 }
 
@@ -380,6 +391,7 @@ json config_json(const ServerConfig& cfg) {
   for (const auto& k : keys()) j[k.section][k.name] = k.get(cfg);
   j["cameras"] = json::object();
   for (const auto& c : cfg.cameras) j["cameras"][c.id] = video::camera_config_json(c);
+  j["thrusters"] = thruster_layout_json(cfg.thrusters);
   return j;
 }
 

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "vehicle/allocation/ThrusterLayout.hpp"
 #include "vehicle/control/AllocationStage.hpp"
 #include "vehicle/control/ControlLoopConfig.hpp"
 #include "vehicle/control/ControlTuning.hpp"
@@ -41,6 +42,8 @@ struct ServerConfig {
   double sim_gust_sigma_m_s = 0;
   vehicle::control::ControlLoopConfig control{};
   vehicle::control::AllocationStage::Config allocation{};
+  // Thrusters: the `thrusters` section, in output order (server/ThrusterLayoutJson.cpp).
+  vehicle::allocation::ThrusterLayout thrusters = vehicle::allocation::vectored_6dof_layout();
   // Cameras: the `cameras` section, one object per camera id (server/video/CameraJson.cpp).
   std::vector<vehicle::vision::camera::CameraConfig> cameras =
       vehicle::vision::camera::default_cameras();

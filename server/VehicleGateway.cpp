@@ -19,7 +19,7 @@ VehicleGateway::VehicleGateway(net::io_context& ioc, vehicle::control::ControlLo
       timer_(ioc),
       lease_(static_cast<std::int64_t>(cfg.control.input_timeout_s * 1e9)),
       params_(cfg),
-      thrusters_(vehicle::allocation::vectored_6dof_layout(), cfg.allocation.bus_voltage_v) {}
+      thrusters_(cfg.thrusters, cfg.allocation.bus_voltage_v) {}
 
 void VehicleGateway::set_parameter(const std::string& name, const nlohmann::json& value,
                                    const std::string& field, ParameterDone done) {

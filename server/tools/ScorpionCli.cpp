@@ -20,17 +20,34 @@ namespace {
 
 const char* kUsage =
     "Usage: scorpion <command>\n"
-    "  layout                 thrusters, effectiveness matrix B (tau = B f) and axis capacity\n"
-    "  allocate X Y Z K M N   allocate a body wrench (N, N m): thrusts, PWM, current, achieved\n"
+    "  layout [--config FILE] thrusters, effectiveness matrix B (tau = B f) and axis capacity\n"
+    "  allocate X Y Z K M N [--config FILE]\n"
+    "                         allocate a body wrench (N, N m): thrusts, PWM, current, achieved\n"
+    "                         (--config: the thrusters and bus voltage of a scorpiond config)\n"
     "  config check FILE      validate a scorpiond configuration file\n"
     "  sim --scenario FILE --report OUT.json [--trace OUT.csv] [--plot OUT.svg]\n"
     "                         run a scripted dive (docs/scenarios.md) at full speed through\n"
     "                         the real control loop and simulator; report, trace, plot\n"
     "  version                versions of this tool and of the wire protocol\n";
 
-int layout(std::ostream& out) {
-  const auto l = vehicle::allocation::vectored_6dof_layout();
-  const vehicle::control::AllocationStage stage(l, {});
+// `--config FILE` among the arguments: removed from them and loaded (the built-in layout and
+// a 12 V bus without it).
+ServerConfig vehicle_config(std::vector<std::string>& args) {
+  ServerConfig cfg;
+  for (std::size_t i = 1; i < args.size(); ++i) {
+    if (args[i] != "--config") continue;
+    if (i + 1 >= args.size()) throw std::runtime_error("--config needs a file name");
+    load_config_file(args[i + 1], cfg);
+    args.erase(args.begin() + static_cast<std::ptrdiff_t>(i),
+               args.begin() + static_cast<std::ptrdiff_t>(i + 2));
+    break;
+  }
+  return cfg;
+}
+
+int layout(const ServerConfig& cfg, std::ostream& out) {
+  const auto& l = cfg.thrusters;
+  const vehicle::control::AllocationStage stage(l, cfg.allocation);
   const auto b = vehicle::allocation::effectiveness_matrix(l);
   out << std::fixed << std::setprecision(4);
   out << "thruster                      position (m)              axis\n";
@@ -46,13 +63,14 @@ int layout(std::ostream& out) {
     for (int c = 0; c < b.cols(); ++c) out << std::setw(9) << b(r, c);
     out << "\n";
   }
-  out << "\naxis capacity at 12 V (N, N, N, N m, N m, N m):";
+  out << "\naxis capacity at " << cfg.allocation.bus_voltage_v << " V (N, N, N, N m, N m, N m):";
   for (int k = 0; k < 6; ++k) out << " " << stage.axis_capacity()[k];
   out << "\n";
   return 0;
 }
 
-int allocate(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+int allocate(const ServerConfig& cfg, const std::vector<std::string>& args, std::ostream& out,
+             std::ostream& err) {
   if (args.size() != 7) {
     err << "scorpion allocate: give six numbers X Y Z K M N (N and N m, body FRD)\n";
     return 2;
@@ -68,7 +86,7 @@ int allocate(const std::vector<std::string>& args, std::ostream& out, std::ostre
     }
     w[k] = v;
   }
-  vehicle::control::AllocationStage stage(vehicle::allocation::vectored_6dof_layout(), {});
+  vehicle::control::AllocationStage stage(cfg.thrusters, cfg.allocation);
   const auto& r = stage.dry_run(w);
   out << std::fixed << std::setprecision(3);
   out << "thruster  thrust_n   pwm_us  current_a  saturated\n";
@@ -158,8 +176,11 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
       out << "scorpion 0.1.0, protocol " << proto::kProtocolVersion << "\n";
       return 0;
     }
-    if (args[0] == "layout") return layout(out);
-    if (args[0] == "allocate") return allocate(args, out, err);
+    if (args[0] == "layout" || args[0] == "allocate") {
+      auto rest = args;
+      const ServerConfig cfg = vehicle_config(rest);
+      return rest[0] == "layout" ? layout(cfg, out) : allocate(cfg, rest, out, err);
+    }
     if (args[0] == "sim") return sim(args, out, err);
     if (args[0] == "config" && args.size() == 3 && args[1] == "check") {
       ServerConfig cfg;

@@ -44,6 +44,7 @@ TEST(ServerConfig, ReferenceListsEveryKeyWithItsDefault) {
   const auto ref = config_reference();
   const auto j = config_json(ServerConfig{});
   for (const auto& [section, keys] : j.items()) {
+    if (section == "thrusters") continue;  // an array, listed as thrusters[i] (its own test)
     for (const auto& [key, value] : keys.items()) {
       EXPECT_NE(ref.find(section + "." + key + " ("), std::string::npos) << section << "." << key;
     }
@@ -74,4 +75,47 @@ TEST(ServerConfig, TuningOfCarriesTheLiveValues) {
   EXPECT_EQ(t.gains.yaw_rate.kp, 5.0);
   EXPECT_EQ(t.slew_n_per_s, 150.0);
   EXPECT_EQ(t.mapping.dead_zone, c.control.mapping.dead_zone);
+}
+
+TEST(ServerConfig, ThrustersComeFromTheConfigInOutputOrderAndRoundTrip) {
+  ServerConfig c;
+  EXPECT_EQ(c.thrusters.size(), 8);  // the built-in vectored 6-DoF layout
+  apply_config_json(nlohmann::json::parse(R"({"allocation":{"bus_voltage_v":16},"thrusters":[
+      {"name":"port","position_m":[0,-0.2,0],"axis":[2,0,0]},
+      {"name":"starboard","position_m":[0,0.2,0],"axis":[1,0,0],"reversed":true},
+      {"position_m":[0,0,0],"axis":[0,0,1],"enabled":false}]})"),
+                    c, "test");
+  EXPECT_DOUBLE_EQ(c.allocation.bus_voltage_v, 16);
+  ASSERT_EQ(c.thrusters.size(), 3);
+  EXPECT_EQ(c.thrusters.thrusters[0].name, "port");
+  EXPECT_DOUBLE_EQ(c.thrusters.thrusters[0].axis[0], 1.0);  // normalised
+  EXPECT_TRUE(c.thrusters.thrusters[1].reversed);
+  EXPECT_EQ(c.thrusters.thrusters[2].name, "T3");
+  EXPECT_FALSE(c.thrusters.thrusters[2].enabled);
+  ServerConfig again;
+  apply_config_json(config_json(c), again, "round trip");
+  EXPECT_EQ(config_json(again), config_json(c));
+  EXPECT_NE(config_reference().find("thrusters[i]"), std::string::npos);
+}
+
+TEST(ServerConfig, ThrusterErrorsNameTheThrusterAndTheField) {
+  EXPECT_NE(error_of(R"({"thrusters":{}})").find("thrusters: must be an array"), std::string::npos);
+  EXPECT_NE(
+      error_of(R"({"thrusters":[{"position_m":[0,0,0]}]})").find("thrusters[0].axis: missing"),
+      std::string::npos);
+  EXPECT_NE(error_of(R"({"thrusters":[{"position_m":[0,0,0],"axis":[0,0,0]}]})")
+                .find("thrusters[0].axis: must be a non-zero direction"),
+            std::string::npos);
+  EXPECT_NE(error_of(R"({"thrusters":[{"position_m":[0,0],"axis":[1,0,0]}]})")
+                .find("thrusters[0].position_m: must be an array of 3 numbers"),
+            std::string::npos);
+  EXPECT_NE(error_of(R"({"thrusters":[{"position_m":[0,0,0],"axis":[1,0,0],"spin":1}]})")
+                .find("thrusters[0].spin: unknown field"),
+            std::string::npos);
+  EXPECT_NE(error_of(R"({"thrusters":[{"position_m":[9,0,0],"axis":[1,0,0]}]})")
+                .find("thrusters[0].position_m"),
+            std::string::npos);
+  EXPECT_NE(error_of(R"({"thrusters":[]})").find("no thruster"), std::string::npos);
+  EXPECT_NE(error_of(R"({"allocation":{"bus_voltage_v":24}})").find("allowed 10 to 20"),
+            std::string::npos);
 }
