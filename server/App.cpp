@@ -21,6 +21,7 @@ vehicle::sim::SimConfig sim_config(const ServerConfig& cfg) {
   s.initial_depth_m = cfg.sim_initial_depth_m;
   s.current_ned = cfg.sim_current_ned;
   s.seabed_depth_m = cfg.sim_seabed_depth_m;
+  s.hydro_preset = cfg.sim_hydro_preset;
   s.sensor_profile = cfg.sim_sensor_profile;
   s.usbl_bias_ned = cfg.sim_usbl_bias_ned;
   s.gust_sigma_m_s = cfg.sim_gust_sigma_m_s;

@@ -229,6 +229,11 @@ const std::vector<Key>& keys() {
           [](auto& c) -> auto& { return c.sim_current_ned; }),
       // Station keeping and its sensors (issue 4).
       bound(
+          "sim", "hydro_preset", "enum:von_benzon_2022,wu_2018", 0, 0,
+          "hull hydrodynamics: von_benzon_2022 (BlueROV2 Heavy identified, scaled to 17.6 kg and "
+          "the vehicle's size) or wu_2018 (the low-damping set, for robustness checks)",
+          [](auto& c) -> auto& { return c.sim_hydro_preset; }),
+      bound(
           "sim", "sensor_profile", "enum:dvl,usbl,none", 0, 0,
           "simulated position sensors: dvl (dead reckoning), usbl (USBL + DVL), none (no "
           "position: station keeping is refused)",

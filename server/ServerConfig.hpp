@@ -37,7 +37,8 @@ struct ServerConfig {
   double sim_seabed_depth_m = 5.0;  // the synthetic cameras' scene lies on the same seabed
   std::array<double, 3> sim_current_ned{0, 0, 0};
   // Simulator sensors and gusts (station keeping, issue 4)
-  std::string sim_sensor_profile = "dvl";  // dvl, usbl, none (see SensorProfiles.hpp)
+  std::string sim_hydro_preset = "von_benzon_2022";  // see vehicle/sim/HydroParams.hpp
+  std::string sim_sensor_profile = "dvl";            // dvl, usbl, none (see SensorProfiles.hpp)
   std::array<double, 3> sim_usbl_bias_ned{0, 0, 0};
   double sim_gust_sigma_m_s = 0;
   vehicle::control::ControlLoopConfig control{};
