@@ -155,9 +155,15 @@ test('video panel: MJPEG frames with rising seq, the overlay of the same frame, 
       const s = await api('/cameras/front/stats');
       return { ok: s.viewers === 0, ...s };
     }, 5000, 'the server sees the closed tabs');
+    // Frames already past the valve when the last viewer left may still be encoded (the
+    // one-buffer queue and the encoder: two at most); after that nothing more.
+    await sleep(300);
+    const settled = await api('/cameras/front/stats');
+    assert.ok(settled.frames_encoded - closed.frames_encoded <= 2,
+      `at most the frames in flight are encoded after the close (${closed.frames_encoded} -> ${settled.frames_encoded})`);
     await sleep(1000);
     const after = await api('/cameras/front/stats');
-    assert.equal(after.frames_encoded, closed.frames_encoded, 'nothing encoded once the tabs are closed');
+    assert.equal(after.frames_encoded, settled.frames_encoded, 'nothing encoded once the tabs are closed');
     assert.deepEqual(errors, []);
   } finally {
     await context.close().catch(() => {});
