@@ -14,6 +14,8 @@ import { fileURLToPath } from 'node:url';
 
 import { chromium } from 'playwright-core';
 
+import { waitFor } from '../integration/lib/scorpiond.mjs';
+
 const REPO = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const SCORPIOND = path.resolve(process.env.SCORPIOND ?? path.join(REPO, 'build/release/server/scorpiond'));
 const ARTIFACTS = path.resolve(process.env.SCORPION_ARTIFACTS ?? path.join(REPO, 'tests/artifacts'));
@@ -48,17 +50,6 @@ async function viewState(page, id) {
     const el = document.getElementById(sel);
     return { ...el.dataset };
   }, id);
-}
-
-async function waitFor(fn, ms, what) {
-  const end = Date.now() + ms;
-  let last;
-  while (Date.now() < end) {
-    last = await fn();
-    if (last.ok) return last;
-    await sleep(50);
-  }
-  throw new Error(`${what} within ${ms} ms; last: ${JSON.stringify(last)}`);
 }
 
 test('video panel: MJPEG frames with rising seq, the overlay of the same frame, toggles, swap, observer, tab close', { timeout: 120_000 }, async () => {

@@ -13,6 +13,8 @@ import { fileURLToPath } from 'node:url';
 
 import { chromium } from 'playwright-core';
 
+import { waitFor } from '../integration/lib/scorpiond.mjs';
+
 const REPO = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const SCORPIOND = path.resolve(process.env.SCORPIOND ?? path.join(REPO, 'build/release/server/scorpiond'));
 const CHROMIUM = process.env.CHROMIUM ?? '/usr/bin/chromium';
@@ -44,17 +46,6 @@ async function stop(child) {
 }
 
 const view = (page) => page.evaluate(() => ({ ...document.getElementById('video-main').dataset }));
-
-async function waitFor(fn, ms, what) {
-  const end = Date.now() + ms;
-  let last;
-  while (Date.now() < end) {
-    last = await fn();
-    if (last.ok) return last;
-    await sleep(100);
-  }
-  throw new Error(`${what} within ${ms} ms; last ${JSON.stringify(last)}`);
-}
 
 test('console: WebRTC by default, MJPEG fallback by itself, user choice, record button', { timeout: 150_000 }, async (t) => {
   const dir = await mkdtemp(path.join(tmpdir(), 'scorpion-webrtc-console-'));

@@ -155,6 +155,18 @@ function stripRx(msg) {
 
 export const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 
+// Polls fn (async, returns {ok, ...}) until ok or ms pass; the error shows the last answer.
+export async function waitFor(fn, ms, what, stepMs = 50) {
+  const end = Date.now() + ms;
+  let last;
+  while (Date.now() < end) {
+    last = await fn();
+    if (last.ok) return last;
+    await sleep(stepMs);
+  }
+  throw new Error(`${what} within ${ms} ms; last: ${JSON.stringify(last)}`);
+}
+
 // Sends the same input snapshot at `hz` until stopped; returns {stop()}.
 export function pushInput(client, axes, hz = 50, startSeq = 1) {
   let seq = startSeq;
