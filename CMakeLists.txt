@@ -9,6 +9,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(SCORPION_WERROR "Treat warnings in our code as errors" ON)
 option(SCORPION_BUILD_TESTS "Build unit tests and benchmarks" ON)
 option(SCORPION_BROWSER_TESTS "Register the browser (Chromium) tests" ON)
+option(SCORPION_FUZZ "Build only the libFuzzer targets (clang; the fuzz preset)" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -33,6 +34,13 @@ target_compile_options(scorpion_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsh
                        -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough)
 if(SCORPION_WERROR)
   target_compile_options(scorpion_warnings INTERFACE -Werror)
+endif()
+
+# The fuzz build compiles its targets' own sources with clang and nothing else.
+if(SCORPION_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
+  return()
 endif()
 
 add_subdirectory(proto)

@@ -17,6 +17,7 @@ packages=(
   gstreamer1.0-plugins-bad gstreamer1.0-plugins-ugly gstreamer1.0-nice gstreamer1.0-libav
   gstreamer1.0-tools gstreamer1.0-libcamera ffmpeg iproute2
   python3-numpy python3-decorator liblbfgsb0 python3-onnx
+  libsodium-dev clang-14 libfuzzer-14-dev
 )
 command -v node >/dev/null 2>&1 || packages+=(nodejs)
 command -v npm >/dev/null 2>&1 || packages+=(npm)

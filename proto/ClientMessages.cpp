@@ -70,10 +70,12 @@ bool read_mode_field(FieldReader& r, vehicle::control::ControlMode& out) {
   if (!r.string("mode", mode, true, 32)) return false;
   const auto m = vehicle::control::control_mode_from_string(mode);
   if (!m) {
-    r.fail("unknown_mode", r.path("mode"),
-           "mode '" + mode +
-               "' is not known; use one of manual, stabilize, depth_hold, constant_thrust, "
-               "incremental_thrust");
+    // The list comes from the modes' own table, so a new mode is never missing from it.
+    std::string known;
+    for (const auto& entry : vehicle::control::kControlModeNames) {
+      known += (known.empty() ? "" : ", ") + std::string(entry.second);
+    }
+    r.fail("unknown_mode", r.path("mode"), "mode '" + mode + "' is not known; use one of " + known);
     return false;
   }
   out = *m;

@@ -31,13 +31,24 @@ add_library(scorpion_server STATIC
   recording/DownloadSession.cpp
   recording/RecordingService.cpp
   webrtc/WebRtcMessages.cpp
-  webrtc/WebRtcService.cpp)
+  webrtc/WebRtcService.cpp
+  auth/AccountStore.cpp
+  auth/AuthConfig.cpp
+  auth/AuthService.cpp
+  auth/Authorizer.cpp
+  auth/PasswordHasher.cpp
+  auth/Role.cpp
+  auth/SessionTokens.cpp)
 target_include_directories(scorpion_server PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(scorpion_server PUBLIC BOOST_ASIO_SEPARATE_COMPILATION
                            BOOST_BEAST_SEPARATE_COMPILATION BOOST_ASIO_NO_DEPRECATED
                            PRIVATE SCORPION_WEB_ROOT="${PROJECT_SOURCE_DIR}/web")
 target_link_libraries(scorpion_server PUBLIC scorpion_proto scorpion_media scorpion_perception scorpion_vehicle Boost::headers
                       PRIVATE scorpion_warnings)
+
+# Accounts: Argon2id password hashes and random tokens from Debian's libsodium.
+pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium>=1.0.18)
+target_link_libraries(scorpion_server PUBLIC PkgConfig::SODIUM)
 
 # Track ids and per-class counts on every camera's detections (PerceptionService).
 target_link_libraries(scorpion_server PUBLIC scorpion_perception_tracking)
@@ -51,7 +62,8 @@ add_library(scorpion_cli STATIC tools/ScorpionCli.cpp tools/DetectCommand.cpp)
 target_link_libraries(scorpion_cli PUBLIC scorpion_server scorpion_scenario PRIVATE scorpion_warnings)
 # The evaluation tools: labelled sets from the renderer, detectors scored on them.
 target_sources(scorpion_cli PRIVATE tools/CliArgs.cpp tools/DatasetTruthSource.cpp
-               tools/EvalCommand.cpp tools/SynthCommand.cpp tools/MavlinkCommand.cpp)
+               tools/EvalCommand.cpp tools/SynthCommand.cpp tools/MavlinkCommand.cpp
+               tools/UserCommand.cpp)
 target_link_libraries(scorpion_cli PUBLIC scorpion_sim_dataset scorpion_perception_eval)
 
 add_executable(scorpion tools/scorpion_main.cpp)

@@ -6,7 +6,8 @@
 namespace scorpion::server {
 
 std::string usage() {
-  return "Usage: scorpiond [--listen ADDR] [--port N] [--config FILE] [--help] [--help-config]\n"
+  return "Usage: scorpiond [--listen ADDR] [--port N] [--config FILE] [--defaults FILE] [--help]\n"
+         "                 [--help-config]\n"
          "\n"
          "Runs the Scorpion ROV server. With no arguments it drives the built-in simulator and\n"
          "serves the console at http://127.0.0.1:8080/.\n"
@@ -14,13 +15,15 @@ std::string usage() {
          "  --listen ADDR   address to listen on (default 127.0.0.1; 0.0.0.0 for every interface)\n"
          "  --port N        HTTP port (default 8080; 0 picks a free port, printed at start)\n"
          "  --config FILE   JSON configuration file (see --help-config for every key)\n"
+         "  --defaults FILE JSON applied before --config and never written back (a site's\n"
+         "                  own defaults; the test harness turns auth off with it)\n"
          "  --help          this text\n"
          "  --help-config   every configuration key with its range and default\n";
 }
 
 CommandLine parse_command_line(const std::vector<std::string>& args, ServerConfig& cfg) {
   CommandLine cl;
-  std::string listen, port;
+  std::string listen, port, defaults;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&]() -> std::string {
@@ -38,10 +41,13 @@ CommandLine parse_command_line(const std::vector<std::string>& args, ServerConfi
       port = value();
     } else if (a == "--config") {
       cl.config_file = value();
+    } else if (a == "--defaults") {
+      defaults = value();
     } else {
       throw std::runtime_error("unknown argument '" + a + "' (see --help)");
     }
   }
+  if (!defaults.empty()) load_config_file(defaults, cfg);
   if (!cl.config_file.empty()) {
     load_config_file(cl.config_file, cfg);
     cfg.config_file = cl.config_file;

@@ -59,6 +59,12 @@ void HttpSession::on_read(error_code ec, std::size_t) {
     return;
   }
   Request req = parser_->release();
+  if (websocket::is_upgrade(req) || Server::is_stream_request(req)) {
+    if (auto refused = server_.refuse(req)) {  // before the socket is handed over
+      send(std::move(*refused));
+      return;
+    }
+  }
   if (websocket::is_upgrade(req)) {
     std::string target(req.target());
     if (target.substr(0, target.find('?')) == "/ws") {

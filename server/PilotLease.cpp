@@ -39,8 +39,12 @@ std::optional<proto::FieldError> PilotLease::acquire_rest(const std::string& nam
                                                           std::int64_t now_ns,
                                                           std::int64_t now_utc_us,
                                                           std::string& token) {
+  if (holder_ && holder_->session == 0 && !token.empty() && holder_->token == token) {
+    holder_->last_activity_ns = now_ns;
+    return std::nullopt;
+  }
   if (holder_) return taken();
-  token = new_token();
+  if (token.empty()) token = new_token();
   holder_ = Holder{0, token, name, now_utc_us, now_ns};
   return std::nullopt;
 }

@@ -10,18 +10,19 @@
 namespace scorpion::server {
 
 // Who may command the vehicle. One holder at a time: a WebSocket session (for as long as its
-// socket is open) or a REST client with a token (until its input goes stale). Pure logic; the
-// caller passes the times in and tells the control loop when the holder changes.
+// socket is open) or a REST client with a token (until it has sent no command for the lease
+// timeout, pilot.lease_timeout_s; stale input only makes the thrusters neutral). Pure logic;
+// the caller passes the times in and tells the control loop when the holder changes.
 class PilotLease {
  public:
   explicit PilotLease(std::int64_t rest_timeout_ns) : rest_timeout_ns_(rest_timeout_ns) {}
-  // control.input_timeout_s changed while running: REST leases follow it from their next input.
   void set_rest_timeout_ns(std::int64_t ns) { rest_timeout_ns_ = ns; }
 
   // On success returns nothing; otherwise pilot_taken naming the holder.
   std::optional<proto::FieldError> acquire_ws(std::uint64_t session, const std::string& name,
                                               std::int64_t now_ns, std::int64_t now_utc_us);
-  // On success fills token.
+  // token: a logged-in session's token to hold the lease with, or empty for a new one (filled
+  // in on success). The same token taking it again keeps the lease.
   std::optional<proto::FieldError> acquire_rest(const std::string& name, std::int64_t now_ns,
                                                 std::int64_t now_utc_us, std::string& token);
   // True if this session held the lease (it no longer does).

@@ -8,6 +8,7 @@
 #include "proto/ServerMessages.hpp"
 #include "server/VehicleGateway.hpp"
 #include "server/WsHub.hpp"
+#include "server/auth/AuthService.hpp"
 #include "server/perception/PerceptionService.hpp"
 #include "server/recording/RecordingService.hpp"
 #include "server/video/VideoService.hpp"
@@ -259,6 +260,11 @@ const std::vector<RestApi::Route>& RestApi::routes() {
       // Perception (server/perception): answered in its own block of handle().
       {"GET", "/api/v1/detections/counts"},
       {"DELETE", "/api/v1/detections/counts"},
+      // Accounts (server/auth): answered by AuthService before a request reaches handle().
+      {"POST", "/api/v1/login"},
+      {"POST", "/api/v1/logout"},
+      {"GET", "/api/v1/auth"},
+      {"POST", "/api/v1/setup"},
   };
   return r;
 }
@@ -391,6 +397,12 @@ void RestApi::handle(const Request& req, Respond respond) {
     }
     if (name.empty()) name = "rest-client";
     std::string token;
+    if (auth_ != nullptr && auth_->required()) {  // the gate let only a logged-in session here
+      if (const auto s = auth_->session_of(req)) {
+        token = s->token;
+        name = s->name;
+      }
+    }
     if (auto e = lease.acquire_rest(name, clock.now_mono_ns(), clock.now_utc_us(), token)) {
       respond(error_response(req, http::status::conflict, *e));
       return;
@@ -398,7 +410,8 @@ void RestApi::handle(const Request& req, Respond respond) {
     gateway_.pilot_changed();
     const json out = {{"token", token},
                       {"pilot", proto::pilot_json(lease.info())},
-                      {"input_timeout_s", gateway_.input_timeout_s()}};
+                      {"input_timeout_s", gateway_.input_timeout_s()},
+                      {"lease_timeout_s", gateway_.parameters().config().auth.lease_timeout_s}};
     respond(json_response(req, http::status::ok, out.dump()));
     return;
   }

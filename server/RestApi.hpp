@@ -24,6 +24,9 @@ class RecordingService;
 namespace perception {
 class PerceptionService;
 }
+namespace auth {
+class AuthService;
+}
 
 // The REST API under /api/v1. Reads answer at once from the newest snapshot; commands go to
 // the control loop and are answered when it has applied them.
@@ -42,6 +45,9 @@ class RestApi {
 
   // The routes this server really serves (tested against proto/openapi.json).
   static const std::vector<Route>& routes();
+  // With auth.required, the lease is taken by a logged-in session under its account's name
+  // and its token is the session's (one Bearer token for everything).
+  void set_auth(auth::AuthService* a) { auth_ = a; }
   void handle(const Request& req, Respond respond);
 
  private:
@@ -57,6 +63,7 @@ class RestApi {
   webrtc::WebRtcService* webrtc_;
   recording::RecordingService* recordings_;
   perception::PerceptionService* perception_;  // detection counts; null = none
+  auth::AuthService* auth_ = nullptr;
   // Dry runs get a solver of their own: the control loop's is never touched from here.
   vehicle::control::AllocationStage dry_run_;
 };

@@ -46,8 +46,11 @@ Server::Server(net::io_context& ioc, const ServerConfig& cfg, vehicle::control::
                   [this](std::shared_ptr<recording::DetectionLog> log) {
                     perception_.set_detection_log(std::move(log));
                   }),
+      auth_(ioc.get_executor(), clock, cfg.auth),
       rest_(gateway_, hub_, cfg, &video_, &webrtc_, &recordings_, &perception_),
-      files_(cfg.web_root.empty() ? std::string(SCORPION_WEB_ROOT) : cfg.web_root) {}
+      files_(cfg.web_root.empty() ? std::string(SCORPION_WEB_ROOT) : cfg.web_root) {
+  rest_.set_auth(&auth_);
+}
 
 void Server::start() {
   error_code ec;
@@ -114,6 +117,12 @@ void Server::do_accept() {
 void Server::handle_http(const Request& req, RestApi::Respond respond) {
   const std::string_view target(req.target().data(), req.target().size());
   if (target.substr(0, 8) == "/api/v1/" || target == "/api/v1") {
+    const std::string path(target.substr(0, target.find('?')));
+    if (auth_.handle(req, path, respond)) return;
+    if (auto refused = auth_.refuse(req, path)) {
+      respond(std::move(*refused));
+      return;
+    }
     rest_.handle(req, std::move(respond));
     return;
   }
@@ -134,14 +143,23 @@ void Server::start_stream(tcp::socket socket, const Request& req) {
                              [this](tcp::socket s) { start_http(std::move(s)); });
 }
 
+std::optional<Response> Server::refuse(const Request& req) {
+  const std::string_view target(req.target().data(), req.target().size());
+  return auth_.refuse(req, std::string(target.substr(0, target.find('?'))));
+}
+
 void Server::start_websocket(tcp::socket socket, Request req) {
   error_code ec;
   const auto remote = socket.remote_endpoint(ec);
   const std::string peer =
       ec ? "unknown" : remote.address().to_string() + ":" + std::to_string(remote.port());
-  std::make_shared<WsSession>(std::move(socket), hub_, gateway_, cfg_, next_session_++, peer,
-                              &webrtc_, &perception_)
-      ->run(std::move(req));
+  auto session = std::make_shared<WsSession>(std::move(socket), hub_, gateway_, cfg_,
+                                             next_session_++, peer, &webrtc_, &perception_);
+  // The account behind the upgrade (token or cookie), checked again per message.
+  const auto account = auth_.session_of(req);
+  session->set_account(&auth_, account ? std::optional<auth::Role>(account->role) : std::nullopt,
+                       account ? account->name : std::string());
+  session->run(std::move(req));
 }
 
 }  // namespace scorpion::server

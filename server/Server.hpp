@@ -11,6 +11,7 @@
 #include "server/StaticFiles.hpp"
 #include "server/VehicleGateway.hpp"
 #include "server/WsHub.hpp"
+#include "server/auth/AuthService.hpp"
 #include "server/perception/PerceptionService.hpp"
 #include "server/recording/RecordingService.hpp"
 #include "server/video/VideoService.hpp"
@@ -45,6 +46,8 @@ class Server {
            recording::RecordingService::is_download_request(req);
   }
   void start_stream(tcp::socket socket, const Request& req);
+  // A refusal for a request (HTTP, stream or /ws upgrade) its sender may not make (auth).
+  [[nodiscard]] std::optional<Response> refuse(const Request& req);
   video::VideoService& video() { return video_; }
   perception::PerceptionService& perception() { return perception_; }
 
@@ -63,6 +66,7 @@ class Server {
   perception::PerceptionService perception_;  // after the cameras: its workers go first
   webrtc::WebRtcService webrtc_;
   recording::RecordingService recordings_;
+  auth::AuthService auth_;  // logins, and who may make which request
   RestApi rest_;
   StaticFiles files_;
   unsigned short port_ = 0;

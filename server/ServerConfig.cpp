@@ -410,6 +410,11 @@ void apply_config_json(const json& j, ServerConfig& cfg, const std::string& orig
       cfg.perception = perception::perception_from_json(body, origin);
       continue;
     }
+    if (section == "auth" || section == "pilot") {  // server/auth/AuthConfig
+      (section == "auth" ? auth::apply_auth_section : auth::apply_pilot_section)(body, cfg.auth,
+                                                                                 origin);
+      continue;
+    }
     if (section == "thrusters") {  // an array of thrusters in output order
       cfg.thrusters = thruster_layout_from_json(body, origin);
       continue;
@@ -456,7 +461,8 @@ std::string config_reference() {
       << ")\n";
   }
   o << video::camera_keys_reference();
-  o << thruster_keys_reference() << perception::perception_keys_reference();
+  o << thruster_keys_reference() << perception::perception_keys_reference()
+    << auth::auth_keys_reference();
   return o.str();
 }
 
@@ -467,6 +473,8 @@ json config_json(const ServerConfig& cfg) {
   for (const auto& c : cfg.cameras) j["cameras"][c.id] = video::camera_config_json(c);
   j["thrusters"] = thruster_layout_json(cfg.thrusters);
   j["perception"] = perception::perception_json(cfg.perception);
+  j["auth"] = auth::auth_section_json(cfg.auth);
+  j["pilot"] = auth::pilot_section_json(cfg.auth);
   return j;
 }
 

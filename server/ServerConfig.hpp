@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "server/auth/AuthConfig.hpp"
 #include "server/perception/PerceptionConfig.hpp"
 #include "vehicle/allocation/ThrusterLayout.hpp"
 #include "vehicle/backend/BackendKind.hpp"
@@ -53,6 +54,8 @@ struct ServerConfig {
       vehicle::media::capture::default_cameras();
   // Perception: the `perception` section, per camera id (server/perception/PerceptionConfig).
   perception::PerceptionConfig perception;
+  // Accounts and the pilot lease: the `auth` and `pilot` sections (server/auth/AuthConfig).
+  auth::AuthConfig auth;
   // Not a key: the --config file this configuration came from ("" = none). Parameters changed
   // while running are written back to it.
   std::string config_file;

@@ -17,7 +17,7 @@ VehicleGateway::VehicleGateway(net::io_context& ioc, vehicle::control::ControlLo
     : loop_(loop),
       clock_(clock),
       timer_(ioc),
-      lease_(static_cast<std::int64_t>(cfg.control.input_timeout_s * 1e9)),
+      lease_(static_cast<std::int64_t>(cfg.auth.lease_timeout_s * 1e9)),
       params_(cfg),
       thrusters_(cfg.thrusters, cfg.allocation.bus_voltage_v) {}
 
@@ -36,8 +36,6 @@ void VehicleGateway::set_parameter(const std::string& name, const nlohmann::json
       done(proto::FieldError{std::string(e.code_str()), std::string(e.message_str()), ""}, nullptr);
       return;
     }
-    lease_.set_rest_timeout_ns(
-        static_cast<std::int64_t>(params_.config().control.input_timeout_s * 1e9));
     done(std::nullopt, params_.persist(name));
   });
 }

@@ -4,6 +4,7 @@
 #include "proto/ServerMessages.hpp"
 #include "server/VehicleGateway.hpp"
 #include "server/WsHub.hpp"
+#include "server/auth/AuthService.hpp"
 #include "server/perception/PerceptionService.hpp"
 #include "server/webrtc/WebRtcService.hpp"
 
@@ -26,6 +27,20 @@ WsSession::WsSession(tcp::socket&& socket, WsHub& hub, VehicleGateway& gateway,
       perception_(perception),
       ping_timer_(ws_.get_executor()) {}
 
+void WsSession::set_account(auth::AuthService* auth, std::optional<auth::Role> role,
+                            std::string name) {
+  auth_ = auth;
+  account_role_ = role;
+  account_name_ = std::move(name);
+}
+
+bool WsSession::allowed(std::string_view type, std::int64_t id) {
+  if (auth_ == nullptr) return true;
+  const auto d = auth_->check_ws(account_role_, type);
+  if (!d.allowed) reply_error({d.code, d.message, "type"}, id);
+  return d.allowed;
+}
+
 void WsSession::run(Request req) {
   beast::get_lowest_layer(ws_).expires_never();
   // A capped send buffer, as for MJPEG: whatever the kernel holds is a queue of stale
@@ -40,7 +55,9 @@ void WsSession::run(Request req) {
   t.idle_timeout = std::chrono::milliseconds(static_cast<long>(cfg_.ws_idle_timeout_s * 1000));
   t.keep_alive_pings = true;
   ws_.set_option(t);
-  ws_.read_message_max(64 * 1024);
+  // Beast's own limit closes with 1009 and no reason; ours (kMaxMessageBytes, in on_read)
+  // answers an error naming the limit and the socket stays open. Beast's stops the absurd.
+  ws_.read_message_max(16 * kMaxMessageBytes);
   ws_.set_option(websocket::stream_base::decorator(
       [](websocket::response_type& res) { res.set(http::field::server, "scorpiond"); }));
   ws_.async_accept(req, beast::bind_front_handler(&WsSession::on_accept, shared_from_this()));
@@ -81,6 +98,11 @@ void WsSession::on_read(error_code ec, std::size_t) {
   }
   if (!ws_.got_text()) {
     reply_error({"bad_type", "binary frames are not accepted; send JSON text frames", ""});
+  } else if (buffer_.size() > kMaxMessageBytes) {
+    reply_error({"too_large",
+                 "the message has " + std::to_string(buffer_.size()) + " bytes; the limit is " +
+                     std::to_string(kMaxMessageBytes) + " bytes (64 KiB): nothing was done",
+                 ""});
   } else {
     const auto data = buffer_.cdata();
     handle_text(std::string_view(static_cast<const char*>(data.data()), data.size()));
@@ -105,8 +127,14 @@ void WsSession::handle_hello(const proto::HelloMsg& m) {
   const bool first = !greeted_;
   greeted_ = true;
   name_ = m.name.empty() ? "anonymous@" + peer_ : m.name;
+  if (!account_name_.empty()) name_ = account_name_;  // a login names its sender, not the hello
   std::optional<proto::FieldError> refused;
-  if (m.role == proto::Role::kPilot) {
+  const auto seat =
+      auth_ == nullptr ? auth::Decision{} : auth_->check_ws(account_role_, "hello_pilot");
+  if (m.role == proto::Role::kPilot && !seat.allowed) {
+    refused = proto::FieldError{seat.code, seat.message, "role"};
+    role_ = proto::Role::kObserver;
+  } else if (m.role == proto::Role::kPilot) {
     const bool had = is_pilot();
     refused = gateway_.lease().acquire_ws(id_, name_, gateway_.clock().now_mono_ns(),
                                           gateway_.clock().now_utc_us());
@@ -223,6 +251,7 @@ void WsSession::handle_text(std::string_view text) {
     c.mode = m->mode;
     run_command(c, id, "set_mode");
   } else if (auto* t = std::get_if<proto::SetThrusterMsg>(&msg)) {
+    if (!allowed("set_thruster", id)) return;
     if (auto err = gateway_.thrusters().check_index(t->thruster, "thruster")) {
       reply_error(*err, id);
       return;
@@ -235,6 +264,7 @@ void WsSession::handle_text(std::string_view text) {
                             });
                           });
   } else if (auto* p = std::get_if<proto::SetParameterMsg>(&msg)) {
+    if (!allowed("set_parameter", id)) return;
     const std::string name = p->name;
     gateway_.set_parameter(
         name, p->value, "value",

@@ -3,6 +3,7 @@
 #include <deque>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "proto/ClientMessages.hpp"
@@ -19,6 +20,10 @@ class WebRtcService;
 namespace perception {
 class PerceptionService;
 }
+namespace auth {
+class AuthService;
+enum class Role;
+}  // namespace auth
 
 // One WebSocket client (pilot or observer). Owns itself through shared_from_this; all its
 // work runs on its strand. Writes are ordered: reliable messages (acks, alerts, state, errors)
@@ -31,11 +36,15 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
   // 64 KiB (the kernel doubles it): an SDP offer or a burst of alerts fits, seconds of
   // telemetry do not, and it still moves 30 MB/s at a 2 ms tether RTT.
   static constexpr int kSendBufferBytes = 64 * 1024;
+  // The largest client message taken (an SDP offer fits many times over).
+  static constexpr std::size_t kMaxMessageBytes = 64 * 1024;
 
   WsSession(tcp::socket&& socket, WsHub& hub, VehicleGateway& gateway, const ServerConfig& cfg,
             std::uint64_t id, std::string peer, webrtc::WebRtcService* webrtc = nullptr,
             perception::PerceptionService* perception = nullptr);
 
+  // The account that opened the socket (nothing: anonymous), checked per message (auth).
+  void set_account(auth::AuthService* auth, std::optional<auth::Role> role, std::string name);
   void run(Request req);
   void send_reliable(std::shared_ptr<const std::string> msg);
   void send_telemetry(std::shared_ptr<const std::string> msg);
@@ -68,6 +77,8 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
   void handle_perception(const proto::SetPerceptionMsg& m);
   void ping_tick();
   bool is_pilot() const;
+  // False (and the error sent) when the account may not send this message type.
+  bool allowed(std::string_view type, std::int64_t id);
   template <typename Cmd>
   void run_command(Cmd cmd, std::int64_t id, const char* name);
 
@@ -93,6 +104,9 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
   std::string name_;
   webrtc::WebRtcService* webrtc_;
   perception::PerceptionService* perception_;
+  auth::AuthService* auth_ = nullptr;
+  std::optional<auth::Role> account_role_;
+  std::string account_name_;
   net::steady_timer ping_timer_;
   bool pinging_ = false;
 };

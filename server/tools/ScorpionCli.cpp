@@ -14,6 +14,7 @@
 #include "server/tools/EvalCommand.hpp"
 #include "server/tools/MavlinkCommand.hpp"
 #include "server/tools/SynthCommand.hpp"
+#include "server/tools/UserCommand.hpp"
 #include "vehicle/control/AllocationStage.hpp"
 #include "vehicle/scenario/ScenarioRunner.hpp"
 #include "vehicle/scenario/SvgPlot.hpp"
@@ -42,6 +43,8 @@ const char* kUsage =
     "                         precision, recall, F1, AP@0.5, mAP@0.5:0.95, confusion matrix\n"
     "  mavlink decode|encode|messages [--in FILE] [--hex]\n"
     "                         MAVLink frames to JSON lines and back (scorpion mavlink --help)\n"
+    "  user add NAME --role R --password-stdin | list | remove NAME [--config FILE]\n"
+    "                         the vehicle's accounts (auth.accounts_file)\n"
     "  version                versions of this tool and of the wire protocol\n";
 
 // `--config FILE` among the arguments: removed from them and loaded (the built-in layout and
@@ -200,6 +203,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     if (args[0] == "synth") return synth_command(args, out, err);
     if (args[0] == "eval") return eval_command(args, out, err);
     if (args[0] == "mavlink") return mavlink_command(args, std::cin, out, err);
+    if (args[0] == "user") return user_command(args, std::cin, out, err);
     if (args[0] == "config" && args.size() == 3 && args[1] == "check") {
       ServerConfig cfg;
       load_config_file(args[2], cfg);

@@ -5,6 +5,7 @@ import { spawn } from 'node:child_process';
 import { once } from 'node:events';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { authArgs } from '../integration/lib/auth-defaults.mjs';
 
 export const REPO = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 export const SCORPIOND = path.resolve(process.env.SCORPIOND ?? path.join(REPO, 'build/release/server/scorpiond'));
@@ -24,9 +25,10 @@ export const ANGLE_TOL_DEG = 5;
 export const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 export const angleDiffDeg = (a, b) => ((((a - b) % 360) + 540) % 360) - 180;
 
-export function startServer(log, port = 0) {
+// Authentication is off unless {auth: true} (see tests/integration/lib/auth-defaults.mjs).
+export function startServer(log, port = 0, { auth = false } = {}) {
   return new Promise((resolve, reject) => {
-    const child = spawn(SCORPIOND, ['--port', String(port)], { stdio: ['ignore', 'pipe', 'pipe'] });
+    const child = spawn(SCORPIOND, ['--port', String(port), ...authArgs({ auth })], { stdio: ['ignore', 'pipe', 'pipe'] });
     let out = '';
     const timer = setTimeout(() => {
       child.kill('SIGKILL');

@@ -12,7 +12,7 @@ import path from 'node:path';
 import { test } from 'node:test';
 import { fileURLToPath } from 'node:url';
 
-import { waitFor } from '../integration/lib/scorpiond.mjs';
+import { authArgs, waitFor } from '../integration/lib/scorpiond.mjs';
 import { launchChromium } from './console-harness.mjs';
 
 const REPO = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
@@ -23,7 +23,7 @@ const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 
 function startServer(config) {
   return new Promise((resolve, reject) => {
-    const child = spawn(SCORPIOND, ['--port', '0', '--config', config], { stdio: ['ignore', 'pipe', 'pipe'] });
+    const child = spawn(SCORPIOND, ['--port', '0', ...authArgs(), '--config', config], { stdio: ['ignore', 'pipe', 'pipe'] });
     let out = '';
     const timer = setTimeout(() => {
       child.kill('SIGKILL');

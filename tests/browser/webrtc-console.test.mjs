@@ -13,7 +13,7 @@ import { fileURLToPath } from 'node:url';
 
 import { chromium } from 'playwright-core';
 
-import { waitFor } from '../integration/lib/scorpiond.mjs';
+import { authArgs, waitFor } from '../integration/lib/scorpiond.mjs';
 
 const REPO = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const SCORPIOND = path.resolve(process.env.SCORPIOND ?? path.join(REPO, 'build/release/server/scorpiond'));
@@ -22,7 +22,7 @@ const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 
 function startServer(config) {
   return new Promise((resolve, reject) => {
-    const child = spawn(SCORPIOND, ['--port', '0', '--config', config], { stdio: ['ignore', 'pipe', 'pipe'] });
+    const child = spawn(SCORPIOND, ['--port', '0', ...authArgs(), '--config', config], { stdio: ['ignore', 'pipe', 'pipe'] });
     let out = '';
     const timer = setTimeout(() => reject(new Error(`no URL in 15 s:\n${out}`)), 15_000);
     const on = (d) => {

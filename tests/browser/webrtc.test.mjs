@@ -16,6 +16,7 @@ import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { test } from 'node:test';
 import { fileURLToPath } from 'node:url';
+import { authArgs } from '../integration/lib/auth-defaults.mjs';
 
 const HERE = fileURLToPath(import.meta.url);
 const REPO = path.resolve(path.dirname(HERE), '../..');
@@ -52,7 +53,7 @@ if (!process.env.SCORPION_IN_NETNS) {
 
   function startServer(config) {
     return new Promise((resolve, reject) => {
-      const child = spawn(SCORPIOND, ['--port', '0', '--config', config], { stdio: ['ignore', 'pipe', 'pipe'] });
+      const child = spawn(SCORPIOND, ['--port', '0', ...authArgs(), '--config', config], { stdio: ['ignore', 'pipe', 'pipe'] });
       let out = '';
       const timer = setTimeout(() => reject(new Error(`scorpiond printed no URL in 15 s:\n${out}`)), 15_000);
       const onData = (d) => {

@@ -33,3 +33,8 @@ add_test(NAME integration.mavlink_codec
                  ${CMAKE_CURRENT_SOURCE_DIR}/mavlink_codec.test.mjs)
 set_tests_properties(integration.mavlink_codec PROPERTIES LABELS integration TIMEOUT 180
   ENVIRONMENT "SCORPION_CLI=$<TARGET_FILE:scorpion>;${SCORPION_TEST_ENV}")
+# Accounts and logins (auth on): the scorpion CLI creates the accounts.
+add_test(NAME integration.auth
+         COMMAND ${NODE_EXECUTABLE} --test --test-reporter=spec ${CMAKE_CURRENT_SOURCE_DIR}/auth.test.mjs)
+set_tests_properties(integration.auth PROPERTIES LABELS integration TIMEOUT 180
+  ENVIRONMENT "SCORPIOND=$<TARGET_FILE:scorpiond>;SCORPION_CLI=$<TARGET_FILE:scorpion>;${SCORPION_TEST_ENV}")

@@ -9,7 +9,7 @@ import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { test } from 'node:test';
 
-import { Client, binaryPath, schemaValidators, sleep, startServer, stopServer } from './lib/scorpiond.mjs';
+import { Client, authArgs, binaryPath, schemaValidators, sleep, startServer, stopServer } from './lib/scorpiond.mjs';
 
 const FPS = 15;
 const validators = schemaValidators();
@@ -221,7 +221,7 @@ test('a stalled disk raises an alert, stops the recording and never lowers the l
 function startInTmpfs(recDir, config) {
   return new Promise((resolve, reject) => {
     const proc = spawn('unshare', ['-m', 'sh', '-c',
-      `mount -t tmpfs -o size=256k scorpion-rec "${recDir}" && exec "${binaryPath()}" --port 0 --config "${config}"`],
+      `mount -t tmpfs -o size=256k scorpion-rec "${recDir}" && exec "${binaryPath()}" --port 0 ${authArgs().join(' ')} --config "${config}"`],
     { stdio: ['ignore', 'pipe', 'pipe'] });
     let out = '';
     const timer = setTimeout(() => reject(new Error(`no URL in 15 s:\n${out}`)), 15000);

@@ -85,14 +85,34 @@ test('commands need the lease; a second pilot is told who holds it', async () =>
   assert.equal((await call('GET', '/state')).json.pilot, null);
 });
 
-test('a REST lease expires when its input goes stale', async () => {
-  const lease = await call('POST', '/pilot', { body: { name: 'sleepy' } });
+test('a REST lease outlives stale input: commands typed line by line still work', async () => {
+  const lease = await call('POST', '/pilot', { body: { name: 'typist' } });
   assert.equal(lease.status, 200);
-  await new Promise((r) => setTimeout(r, 900));
-  assertError(await call('POST', '/arm', { token: lease.json.token }), 401, 'bad_token');
-  const again = await call('POST', '/pilot', { body: { name: 'next' } });
-  assert.equal(again.status, 200);
-  await call('DELETE', '/pilot', { token: again.json.token });
+  assert.equal(lease.json.lease_timeout_s, 30);
+  await new Promise((r) => setTimeout(r, 1500)); // three times the input timeout
+  const arm = await call('POST', '/arm', { token: lease.json.token });
+  assert.equal(arm.status, 200, JSON.stringify(arm.json));
+  assert.equal((await call('POST', '/disarm', { token: lease.json.token })).status, 200);
+  await call('DELETE', '/pilot', { token: lease.json.token });
+});
+
+test('a REST lease with no command for pilot.lease_timeout_s is free again', async () => {
+  const { mkdtempSync, writeFileSync, rmSync } = await import('node:fs');
+  const { tmpdir } = await import('node:os');
+  const dir = mkdtempSync(tmpdir() + '/scorpion-lease-');
+  writeFileSync(dir + '/c.json', JSON.stringify({ pilot: { lease_timeout_s: 1 } }));
+  const s = await startServer(['--config', dir + '/c.json']);
+  try {
+    const at = (p, o) => fetch(s.url + '/api/v1' + p, o).then(async (r) => ({ status: r.status, json: await r.json() }));
+    const lease = await at('/pilot', { method: 'POST', body: '{"name":"sleepy"}' });
+    assert.equal(lease.status, 200);
+    await new Promise((r) => setTimeout(r, 1400));
+    assertError(await at('/arm', { method: 'POST', headers: { authorization: `Bearer ${lease.json.token}` } }), 401, 'bad_token');
+    assert.equal((await at('/pilot', { method: 'POST', body: '{"name":"next"}' })).status, 200);
+  } finally {
+    await s.stopCleanly();
+    rmSync(dir, { recursive: true, force: true });
+  }
 });
 
 test('unknown paths and methods get JSON errors', async () => {

@@ -56,10 +56,22 @@ test('malformed JSON, wrong types and unknown types are answered; the socket sta
   await c.close();
 });
 
-test('an oversized frame closes only that connection; the server goes on', async () => {
+test('an oversized message gets an error naming the limit and the socket stays open', async () => {
   const c = new Client(server.url, server.validators);
   await c.open();
+  const at = c.mark();
   c.send('{"type":"hello","name":"' + 'x'.repeat(100 * 1024) + '"}');
+  const e = await c.next((m) => m.type === 'error', 3000, { fromIndex: at });
+  assert.equal(e.code, 'too_large');
+  assert.match(e.message, /limit is 65536 bytes/);
+  assert.equal((await c.hello('observer', 'still-here')).role, 'observer', 'the socket stays open');
+  await c.close();
+});
+
+test('an absurd frame (over 1 MiB) closes only that connection; the server goes on', async () => {
+  const c = new Client(server.url, server.validators);
+  await c.open();
+  c.send('{"type":"hello","name":"' + 'x'.repeat(1100 * 1024) + '"}');
   const { code } = await c.closed;
   assert.equal(code, 1009);
   const d = new Client(server.url, server.validators);

@@ -16,6 +16,7 @@ import { TelemetryView } from './telemetry-view.js';
 import { RecordButton } from './record-button.js';
 import { VideoPanel } from './video.js';
 import { ThrusterPanel } from './thruster-panel.js';
+import { guardConsole } from './auth.js';
 
 const NAME_KEY = 'scorpion.console.name';
 
@@ -279,4 +280,5 @@ function main() {
   window.scorpionConsole = { client, inputLoop, history, alertStore, keyboard, paramsView };
 }
 
+guardConsole();
 main();

@@ -5,6 +5,9 @@ import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import WebSocket from 'ws';
 import Ajv from 'ajv';
+import { authArgs } from './auth-defaults.mjs';
+
+export { authArgs };
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 export const repoRoot = path.resolve(here, '../../..');
@@ -16,9 +19,10 @@ export function binaryPath() {
 }
 
 // Resolves with {url, port, proc, output(), stop()} once the server printed its URL.
-export function startServer(args = [], { timeoutMs = 15000 } = {}) {
+// Authentication is off unless {auth: true} (see auth-defaults.mjs).
+export function startServer(args = [], { timeoutMs = 15000, auth = false } = {}) {
   return new Promise((resolve, reject) => {
-    const proc = spawn(binaryPath(), ['--port', '0', ...args], { stdio: ['ignore', 'pipe', 'pipe'] });
+    const proc = spawn(binaryPath(), ['--port', '0', ...authArgs({ auth }), ...args], { stdio: ['ignore', 'pipe', 'pipe'] });
     let out = '';
     const timer = setTimeout(() => {
       proc.kill('SIGKILL');

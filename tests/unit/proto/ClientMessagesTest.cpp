@@ -40,6 +40,12 @@ TEST(ClientMessages, NamesTheFieldThatIsWrong) {
   EXPECT_EQ(error_of(R"({"type":"input","seq":1,"axes":[1.01]})").field, "axes[0]");
   EXPECT_EQ(error_of(R"({"type":"input","seq":1,"axes":[0],"buttons":[2]})").field, "buttons[0]");
   EXPECT_EQ(error_of(R"({"type":"set_mode","mode":"x"})").code, "unknown_mode");
+  // The list names every mode, from the modes' own table.
+  for (const auto& [mode, name] : scorpion::vehicle::control::kControlModeNames) {
+    EXPECT_NE(error_of(R"({"type":"set_mode","mode":"x"})").message.find(std::string(name)),
+              std::string::npos)
+        << name;
+  }
   EXPECT_EQ(error_of(R"({"type":"hello","protocol":"2.0","role":"pilot"})").code,
             "protocol_mismatch");
   EXPECT_EQ(error_of(R"({"type":"hello","protocol":"1.0","role":"pilot","name":")" +

@@ -10,6 +10,7 @@ import { tmpdir } from 'node:os';
 import path from 'node:path';
 import readline from 'node:readline';
 import { fileURLToPath } from 'node:url';
+import { authArgs } from '../../../integration/lib/auth-defaults.mjs';
 
 import { chromium } from 'playwright-core';
 
@@ -115,7 +116,7 @@ const pct = (a, p) => [...a].sort((x, y) => x - y)[Math.min(a.length - 1, Math.f
 
 function startScorpiond(config) {
   return new Promise((resolve, reject) => {
-    const child = spawn(SCORPIOND, ['--port', '0', '--config', config], { stdio: ['ignore', 'pipe', 'pipe'] });
+    const child = spawn(SCORPIOND, ['--port', '0', ...authArgs(), '--config', config], { stdio: ['ignore', 'pipe', 'pipe'] });
     let out = '';
     child.stdout.on('data', (d) => {
       out += d;

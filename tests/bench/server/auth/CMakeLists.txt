@@ -1,0 +1,2 @@
+add_executable(bench_password_hash PasswordHashBench.cpp)
+target_link_libraries(bench_password_hash PRIVATE scorpion_server scorpion_warnings)
