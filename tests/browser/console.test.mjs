@@ -291,6 +291,15 @@ test('console drives the simulated vehicle and shows what the server reports', {
     await sleep(200);
     assert.equal((await lastAxes())[3], 0, 'losing focus releases the held key');
     await pilot.keyboard.up('KeyW');
+    // Input stays neutral until the window has the focus again, and the console says so.
+    await pilot.evaluate(() => window.__pad.setAxes([0, 0, 0, -1]));
+    await sleep(200);
+    assert.equal((await lastAxes())[3], 0, 'no pad input while the window has no focus');
+    await pilot.waitForSelector('#input-notice:not([hidden])', { timeout: 2000 });
+    assert.match(await pilot.textContent('#input-notice'), /lost focus/);
+    await pilot.evaluate(() => window.__pad.setAxes([0, 0, 0, 0]));
+    await pilot.evaluate(() => window.dispatchEvent(new Event('focus')));
+    await pilot.waitForSelector('#input-notice', { state: 'hidden', timeout: 2000 });
 
     // --- pad buttons reach the server's mapping: Back (8) disarms, Start (9) arms ---------
     await pilot.evaluate(() => window.__pad.setButton(8, 1));

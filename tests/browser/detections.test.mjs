@@ -12,58 +12,9 @@ import { test } from 'node:test';
 
 import { startServer, waitFor } from '../integration/lib/scorpiond.mjs';
 import { ARTIFACTS, HOST, launchChromium } from './console-harness.mjs';
+import { layoutProblems } from './layout-check.mjs';
 
 const SIZES = [[1366, 768], [1024, 768], [768, 1024]];
-
-// The boxes of the page's panels and of the parts of the video panel, and every pair that
-// overlaps (the small video inset over the main one is meant to, and is inside the stage), and
-// any part of a panel drawn over another panel.
-function overlaps(page) {
-  return page.evaluate(() => {
-    const boxes = [];
-    const add = (el, name) => {
-      const r = el.getBoundingClientRect();
-      if (r.width > 0 && r.height > 0) boxes.push({ name, x0: r.left, y0: r.top, x1: r.right, y1: r.bottom });
-    };
-    document.querySelectorAll('#drive-view > .panel').forEach((el, i) => add(el, `panel ${i} ${el.className}`));
-    add(document.querySelector('.video-stage'), 'video stage');
-    add(document.getElementById('detections'), 'detection list');
-    add(document.querySelector('#video-panel h2'), 'video toolbar');
-    const out = [];
-    for (let i = 0; i < boxes.length; i++) {
-      for (let j = i + 1; j < boxes.length; j++) {
-        const a = boxes[i];
-        const b = boxes[j];
-        const inVideo = (n) => n.startsWith('video') || n === 'detection list';
-        const panel = (n) => n.includes('video-panel');
-        if ((inVideo(a.name) && panel(b.name)) || (inVideo(b.name) && panel(a.name))) continue; // inside it
-        const w = Math.min(a.x1, b.x1) - Math.max(a.x0, b.x0);
-        const h = Math.min(a.y1, b.y1) - Math.max(a.y0, b.y0);
-        if (w > 0.5 && h > 0.5) out.push(`${a.name} and ${b.name} overlap by ${w.toFixed(0)}x${h.toFixed(0)} px`);
-      }
-    }
-    // Nothing of one panel is drawn over another (a squeezed grid row once let the plot run
-    // into the row below).
-    const panels = [...document.querySelectorAll('#drive-view > .panel')];
-    for (const p of panels) {
-      for (const c of p.querySelectorAll('canvas, ul, table, aside, dl, .video-stage')) {
-        const r = c.getBoundingClientRect();
-        if (r.height === 0 || c.closest('details:not([open])')) continue;
-        for (const q of panels) {
-          if (q === p) continue;
-          const o = q.getBoundingClientRect();
-          const w = Math.min(r.right, o.right) - Math.max(r.left, o.left);
-          const h = Math.min(r.bottom, o.bottom) - Math.max(r.top, o.top);
-          if (w > 0.5 && h > 0.5) out.push(`${c.id || c.className} of ${p.id || p.className} is drawn over ${q.id || q.className}`);
-        }
-      }
-    }
-    // The list is inside the viewport horizontally: nothing pushed off the right edge.
-    const d = document.getElementById('detections').getBoundingClientRect();
-    if (d.right > window.innerWidth + 0.5) out.push(`the detection list ends at ${d.right} px of ${window.innerWidth}`);
-    return out;
-  });
-}
 
 test('detection list: counts, track ids, highlight on the overlay, perception settings, observer, sizes', { timeout: 150_000 }, async () => {
   const dir = await mkdtemp(path.join(tmpdir(), 'scorpion-detections-browser-'));
@@ -156,7 +107,7 @@ test('detection list: counts, track ids, highlight on the overlay, perception se
         await p.setViewportSize({ width: w, height: h });
         await p.waitForTimeout(700);
         await p.screenshot({ path: path.join(ARTIFACTS, `detections-${who}-${w}x${h}.png`) });
-        assert.deepEqual(await overlaps(p), [], `${who} at ${w}x${h}`);
+        assert.deepEqual(await layoutProblems(p), [], `${who} at ${w}x${h}`);
       }
     }
     assert.deepEqual(errors, []);

@@ -114,6 +114,8 @@ test('video panel: MJPEG frames with rising seq, the overlay of the same frame, 
     await page.screenshot({ path: path.join(ARTIFACTS, 'video-panel.png') });
 
     // Per-class toggle: the ball's box goes away and comes back.
+    // The toggles live in the Overlays panel, opened from the tool bar on the video.
+    await page.click('#video-tools button[data-tool="overlays"]');
     await page.waitForSelector('#overlay-toggles input[data-cls="ball"]', { timeout: 5000 });
     await page.uncheck('#overlay-toggles input[data-cls="ball"]');
     await waitFor(async () => {

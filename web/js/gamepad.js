@@ -1,4 +1,7 @@
-// Gamepad API polling: picks a pad and turns it into the protocol's snapshot of numbers.
+// Gamepad API polling: picks a pad and turns it into the protocol's snapshot of numbers,
+// through the mapping saved for that controller (gamepad-mapping.js).
+
+import { applyMapping, defaultMapping } from './gamepad-mapping.js';
 
 export const MAX_AXES = 16;
 export const MAX_BUTTONS = 32;
@@ -31,9 +34,20 @@ export function snapshotFromGamepad(pad) {
 }
 
 export class GamepadSource {
-  constructor(nav = globalThis.navigator) {
+  /** mappings: a MappingStore (null: the standard mapping for every pad). */
+  constructor(nav = globalThis.navigator, mappings = null) {
     this.nav = nav;
+    this.mappings = mappings;
+    this.mapping = defaultMapping();
+    this.mappingFor = null; // the pad id `mapping` was loaded for
     this.pad = null;
+    this.raw = null; // the pad's own snapshot before the mapping, for the mapping editor
+    this.lost = null; // id of the pad that went away, until another one is seen
+  }
+
+  /** Uses `mapping` for the current pad from now on (the editor saves it). */
+  setMapping(mapping) {
+    this.mapping = mapping;
   }
 
   get available() {
@@ -51,7 +65,19 @@ export class GamepadSource {
       return null;
     }
     const pad = pickGamepad(pads);
-    this.pad = pad === null ? null : { id: pad.id, index: pad.index, mapping: pad.mapping };
-    return pad === null ? null : snapshotFromGamepad(pad);
+    if (pad === null) {
+      if (this.pad !== null) this.lost = this.pad.id;
+      this.pad = null;
+      this.raw = null;
+      return null;
+    }
+    this.lost = null;
+    this.pad = { id: pad.id, index: pad.index, mapping: pad.mapping };
+    if (this.mappingFor !== pad.id) {
+      this.mappingFor = pad.id;
+      this.mapping = this.mappings?.load(pad.id) ?? defaultMapping();
+    }
+    this.raw = snapshotFromGamepad(pad);
+    return applyMapping(this.raw, this.mapping);
   }
 }

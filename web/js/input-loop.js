@@ -81,8 +81,19 @@ export class InputLoop {
    * @param {(axes:number[], buttons:number[]) => boolean} o.send returns true when sent
    * @param {(snap:object, source:string) => void} [o.onSnapshot] for the stick display
    */
-  constructor({ gamepad, keyboard, send, onSnapshot = () => {}, doc = globalThis.document }) {
+  constructor({ gamepad, keyboard, send, onSnapshot = () => {}, doc = globalThis.document, win = globalThis.window }) {
     this.gamepad = gamepad;
+    this.win = win;
+    // Why input is held neutral (null while it flows): set on blur, cleared on focus or a press.
+    this.paused = null;
+    this.handlers = {
+      blur: () => {
+        this.paused = 'the console window lost focus: input neutral until you click or press a key in it';
+      },
+      resume: () => {
+        this.paused = null;
+      },
+    };
     this.keyboard = keyboard;
     this.sendFn = send;
     this.onSnapshot = onSnapshot;
@@ -96,6 +107,8 @@ export class InputLoop {
   }
 
   start() {
+    this.win?.addEventListener('blur', this.handlers.blur);
+    for (const ev of ['focus', 'pointerdown', 'keydown']) this.win?.addEventListener(ev, this.handlers.resume);
     const frame = () => {
       this.tick(performance.now());
       this.rafId = requestAnimationFrame(frame);
@@ -106,6 +119,8 @@ export class InputLoop {
   }
 
   stop() {
+    this.win?.removeEventListener('blur', this.handlers.blur);
+    for (const ev of ['focus', 'pointerdown', 'keydown']) this.win?.removeEventListener(ev, this.handlers.resume);
     cancelAnimationFrame(this.rafId);
     clearInterval(this.timerId);
   }
@@ -116,10 +131,21 @@ export class InputLoop {
       this.source = 'hidden';
       return neutralSnapshot();
     }
+    if (this.paused !== null) {
+      this.source = 'paused';
+      return neutralSnapshot();
+    }
     const pad = this.gamepad.poll();
     const keys = this.keyboard.axes();
     this.source = keys ? (pad ? 'gamepad+keyboard' : 'keyboard') : pad ? 'gamepad' : 'none';
     return mergeSnapshot(pad, keys, this.keyboard.buttons?.() ?? []);
+  }
+
+  /** What the console should say about the input, or null when all is well. */
+  notice() {
+    if (this.paused !== null) return this.paused;
+    if (this.gamepad.lost) return `gamepad "${this.gamepad.lost}" disconnected: its input stopped (the keyboard still drives)`;
+    return null;
   }
 
   tick(now) {

@@ -35,7 +35,8 @@ export function axesFromKeys(held, fine = false) {
 const BOUND = new Set([...KEY_BINDINGS, ...KEY_BUTTONS].map((b) => b.code));
 const AXIS_CODES = new Set(KEY_BINDINGS.map((b) => b.code));
 
-function typingInto(target) {
+/** Keys typed into a field are text, not commands. */
+export function typingInto(target) {
   const tag = target?.tagName;
   return tag === 'INPUT' || tag === 'SELECT' || tag === 'TEXTAREA' || target?.isContentEditable;
 }

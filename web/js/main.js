@@ -1,13 +1,18 @@
 // Wiring only: builds the client, the input loop and the views, and redraws on new data.
 
 import { AlertStore, AlertView, alertsFromResponse } from './alerts.js';
-import { AttitudeIndicator } from './attitude.js';
 import { ConsoleClient, cleanName, socketUrlFor } from './connection.js';
 import { Controls } from './controls.js';
+import { CockpitLayout } from './cockpit-layout.js';
 import { GamepadSource } from './gamepad.js';
+import { MappingStore } from './gamepad-mapping.js';
+import { HudModel } from './hud-model.js';
+import { HudView } from './hud.js';
 import { InputLoop } from './input-loop.js';
 import { KEY_BINDINGS, KEY_BUTTONS, KeyboardSource } from './keyboard.js';
+import { MappingEditor } from './mapping-editor.js';
 import { ParametersView } from './parameters-view.js';
+import { PilotRequest } from './pilot-request.js';
 import { PerceptionControls } from './perception-controls.js';
 import { DepthStrip, PositionPlot, TrackHistory } from './position-plot.js';
 import { StatusView, currentStatus } from './status-view.js';
@@ -48,7 +53,7 @@ function saveName(name) {
 
 function renderKeyHelp(el) {
   const rows = [...KEY_BINDINGS, ...KEY_BUTTONS].map((b) => `<kbd>${b.key}</kbd> ${b.help}`);
-  rows.push('<kbd>Shift</kbd> half stick', '<kbd>Esc</kbd> disarm');
+  rows.push('<kbd>Shift</kbd> half stick', '<kbd>Esc</kbd> disarm', '<kbd>H</kbd> video and HUD only');
   el.innerHTML = rows.map((r) => `<span>${r}</span>`).join('');
 }
 
@@ -72,6 +77,12 @@ function setupTabs(onParams) {
     tabParams.setAttribute('aria-selected', String(wantParams));
     if (wantParams) onParams();
   };
+  if (tabParams === null) {
+    // The observer view has no parameter page: only the drive view.
+    drive.hidden = false;
+    params.hidden = true;
+    return;
+  }
   tabDrive.addEventListener('click', () => {
     tabDrive.blur();
     history.replaceState(null, '', location.pathname + location.search);
@@ -94,8 +105,12 @@ function main() {
     for (const el of document.querySelectorAll('.pilot-only')) el.remove();
     document.title = 'Scorpion observer';
     document.getElementById('view-name').textContent = 'observer';
+  } else {
+    for (const el of document.querySelectorAll('.observer-only')) el.remove();
   }
 
+  // Panels, tool bar, picture-in-picture and the H shortcut; other modules add to them.
+  const layout = new CockpitLayout(document, role);
   const name = initialName(params, role);
   const client = new ConsoleClient({
     url: params.get('ws') ?? socketUrlFor(location),
@@ -104,7 +119,8 @@ function main() {
   });
 
   const history = new TrackHistory();
-  const attitude = new AttitudeIndicator(document.getElementById('attitude'));
+  const hudModel = new HudModel();
+  const hud = new HudView(document.getElementById('hud'), hudModel);
   const plot = new PositionPlot(document.getElementById('track'), history);
   const strip = new DepthStrip(document.getElementById('depth-strip'), history);
   const telemetryView = new TelemetryView(document);
@@ -143,6 +159,7 @@ function main() {
   let sticks = null;
   let inputLoop = null;
   let keyboard = null;
+  let mappingEditor = null;
   if (role === 'pilot') {
     controls = new Controls(document, client);
     const nameInput = document.getElementById('name-input');
@@ -155,7 +172,8 @@ function main() {
     keyboard = new KeyboardSource({ onDisarm: () => controls.run('disarm', () => client.disarm()) });
     keyboard.attach();
     renderKeyHelp(document.getElementById('key-help'));
-    const gamepad = new GamepadSource();
+    const gamepad = new GamepadSource(globalThis.navigator, new MappingStore(layout.storage));
+    mappingEditor = new MappingEditor(document.getElementById('mapping-body'), gamepad, gamepad.mappings);
     sticks = new StickView(document.getElementById('sticks'), document.getElementById('stick-text'));
     const padName = document.getElementById('pad-name');
     inputLoop = new InputLoop({
@@ -192,7 +210,18 @@ function main() {
   const perceptionEl = document.getElementById('perception-controls');
   const perception = perceptionEl ? new PerceptionControls(perceptionEl, client, fetchJson) : null;
   const recordBtn = document.getElementById('record-btn');
-  if (recordBtn) new RecordButton(recordBtn, client, () => videoPanel.main.camera?.id ?? null);
+  const recording = new RecordButton(recordBtn, client, () => videoPanel.main.camera?.id ?? null);
+  const requestStatus = document.getElementById('request-status');
+  const say = (text, level) => {
+    if (controls !== null) controls.say(text, level);
+    else if (requestStatus !== null) {
+      requestStatus.textContent = text;
+      requestStatus.dataset.level = level;
+    }
+  };
+  layout.attachVideo(videoPanel, say);
+  const requestBtn = document.getElementById('request-pilot');
+  if (requestBtn !== null) new PilotRequest(requestBtn, client, say);
   client.addEventListener('alert', (e) => {
     if (alertStore.add(e.detail)) alertView.render();
   });
@@ -227,6 +256,8 @@ function main() {
   });
 
   let telemetryDirty = true;
+  let hudDrawnMs = -Infinity;
+  let hudShown = null;
   client.addEventListener('telemetry', (e) => {
     const t = e.detail;
     const pose = t.pose ?? {};
@@ -262,12 +293,25 @@ function main() {
         telemetryView.render(t);
         thrusterPanel.render(t);
         const p = t.pose ?? {};
-        attitude.set(p.roll, p.pitch, p.yaw);
+        hudModel.update(t);
         plot.set(p.x, p.y, p.yaw, t.position_valid !== false);
       }
-      attitude.draw();
       plot.draw();
       strip.draw();
+    }
+    // The HUD also shows ages and the recording state, which change without new telemetry.
+    const now = performance.now();
+    if (now - hudDrawnMs > 100 || hudModel.t !== hudShown) {
+      hudDrawnMs = now;
+      hudShown = hudModel.t;
+      const lat = Number(videoPanel.main.el.dataset.latencyMs);
+      hud.draw(status, {
+        latencyMs: ageMs,
+        videoLatencyMs: videoPanel.main.el.dataset.latencyMs === undefined ? NaN : lat,
+        recording: recording.recording(),
+      });
+      layout.showInputNotice(inputLoop?.notice() ?? null);
+      mappingEditor?.tick();
     }
     if (sticks !== null) sticks.draw();
     requestAnimationFrame(frame);
@@ -276,7 +320,7 @@ function main() {
 
   client.start();
   // A handle for debugging from the developer tools; nothing in the page depends on it.
-  window.scorpionConsole = { client, inputLoop, history, alertStore, keyboard, paramsView };
+  window.scorpionConsole = { client, inputLoop, history, alertStore, keyboard, paramsView, layout };
 }
 
 main();

@@ -1,6 +1,7 @@
 // The record button: full-quality recording on the vehicle (POST /api/v1/recordings, DELETE
 // /api/v1/recordings/active), for the camera in the main view. Its state follows the vehicle:
-// GET /api/v1/recordings on load, then the recording_* alerts every console receives.
+// GET /api/v1/recordings on load, then the recording_* alerts every console receives. Without a
+// button (the observer view) it only follows the state, for the HUD.
 
 export class RecordButton {
   constructor(button, client, currentCamera) {
@@ -8,7 +9,7 @@ export class RecordButton {
     this.client = client;
     this.currentCamera = currentCamera;
     this.active = new Map(); // camera -> recording name
-    button.addEventListener('click', () => this.toggle());
+    button?.addEventListener('click', () => this.toggle());
     client.addEventListener('alert', (e) => {
       if (String(e.detail?.code ?? '').startsWith('recording_')) this.refresh();
     });
@@ -29,7 +30,14 @@ export class RecordButton {
     this.render();
   }
 
+  /** Whether the camera in the main view is being recorded. */
+  recording() {
+    const cam = this.currentCamera();
+    return cam !== null && this.active.has(cam);
+  }
+
   render() {
+    if (!this.button) return;
     const cam = this.currentCamera();
     const name = cam ? this.active.get(cam) : undefined;
     this.button.disabled = !cam;

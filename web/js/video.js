@@ -38,6 +38,7 @@ export class VideoView {
     this.el.dataset.camera = camera?.id ?? '';
     this.label.textContent = camera ? `${camera.id} ${camera.width}x${camera.height}` : 'no camera';
     if (!camera) return;
+    this.setAspect(camera.width, camera.height);
     if (camera.status === 'failed') {
       this.label.textContent = `${camera.id}: ${camera.error}`;
       this.el.dataset.problem = camera.error;
@@ -82,6 +83,7 @@ export class VideoView {
       if (video.videoWidth && (o.width !== video.videoWidth || o.height !== video.videoHeight)) {
         o.width = video.videoWidth;
         o.height = video.videoHeight;
+        this.setAspect(o.width, o.height);
       }
       this.redrawOverlay();
     });
@@ -128,6 +130,7 @@ export class VideoView {
           c.height = bmp.height;
           this.overlayCanvas.width = bmp.width;
           this.overlayCanvas.height = bmp.height;
+          this.setAspect(bmp.width, bmp.height);
         }
         c.getContext('2d').drawImage(bmp, 0, 0);
         bmp.close();
@@ -143,6 +146,11 @@ export class VideoView {
       }
     }
     this.busy = false;
+  }
+
+  // The layout keeps the view at its camera's aspect (cockpit.css reads --ar).
+  setAspect(w, h) {
+    if (w > 0 && h > 0) this.el.style.setProperty('--ar', (w / h).toFixed(4));
   }
 
   redrawOverlay() {
@@ -201,10 +209,10 @@ export class VideoPanel {
       this.transportSelect.value = transport;
       this.transportSelect.addEventListener('change', () => this.setTransport(this.transportSelect.value));
     }
-    this.togglesEl = root.querySelector('#overlay-toggles');
+    this.togglesEl = document.getElementById('overlay-toggles');
     this.highlight = new Highlight();
     this.main.highlight = this.small.highlight = this.highlight;
-    const listEl = root.querySelector('#detections');
+    const listEl = document.getElementById('detections');
     if (listEl) {
       this.list = new DetectionList(listEl, client, {
         highlight: this.highlight,
