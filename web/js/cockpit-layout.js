@@ -7,6 +7,7 @@ import { PanelState, PanelSystem } from './panels.js';
 import { PictureInPicture } from './pip.js';
 import { SnapshotTool } from './snapshot-tool.js';
 import { VideoToolbar } from './video-tools.js';
+import { browserStorage } from './video.js';
 
 /** The built-in panels, in dock order, and whether they are open on a first visit. */
 export const BUILT_IN_PANELS = Object.freeze([
@@ -19,15 +20,6 @@ export const BUILT_IN_PANELS = Object.freeze([
   { id: 'input', title: 'Input', defaultOpen: false },
   { id: 'mapping', title: 'Gamepad mapping', defaultOpen: false },
 ]);
-
-// localStorage, or null where the browser refuses it (then nothing is remembered).
-function browserStorage() {
-  try {
-    return globalThis.localStorage ?? null;
-  } catch {
-    return null;
-  }
-}
 
 export class CockpitLayout {
   constructor(doc, role) {

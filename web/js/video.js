@@ -188,7 +188,7 @@ function videoTransportPreference() {
 }
 
 // localStorage, or null where the browser refuses it (then nothing is remembered).
-function browserStorage() {
+export function browserStorage() {
   try {
     return globalThis.localStorage ?? null;
   } catch {
