@@ -90,12 +90,28 @@ test('cockpit: layout at four sizes, HUD, panels, H, mapping editor, observer', 
     }
     await pilot.setViewportSize({ width: 1366, height: 768 });
 
+    // The inset dragged to the top left of the stage; the snapshot tool saves the main view.
+    const inset = await pilot.locator('#video-small').boundingBox();
+    const stage = await pilot.locator('#video-stage').boundingBox();
+    await pilot.mouse.move(inset.x + inset.width / 2, inset.y + inset.height / 2);
+    await pilot.mouse.down();
+    await pilot.mouse.move(stage.x + 5, stage.y + 5, { steps: 8 });
+    await pilot.mouse.up();
+    assert.equal(await pilot.getAttribute('#video-small', 'data-place'), '0.00,0.00', 'the inset went to the top left');
+    const download = pilot.waitForEvent('download', { timeout: 5000 });
+    await pilot.click('#video-tools button[data-tool="snapshot"]');
+    const file = await download;
+    assert.match(file.suggestedFilename(), /^scorpion-front-\d+-.*\.png$/);
+    assert.equal(await pilot.getAttribute('#video-tools button[data-tool="measure"]', 'disabled'), '',
+      'a tool no module provides stays disabled');
+
     // Panels: closed from their title bar, remembered over a reload, opened from the menu.
     await pilot.click('#panel-thrusters .panel-close');
     assert.equal(await pilot.isVisible('#panel-thrusters'), false);
     await pilot.reload();
     await waitFor(async () => ({ ok: (await pilot.textContent('#pilot')) === 'you' }), 10_000, 'the lease again after the reload');
     assert.equal(await pilot.isVisible('#panel-thrusters'), false, 'a closed panel stays closed in this browser');
+    assert.equal(await pilot.getAttribute('#video-small', 'data-place'), '0.00,0.00', 'the inset stays where it was put');
     await pilot.click('#panel-menu summary');
     for (const id of ['thrusters', 'position', 'telemetry', 'mapping']) await pilot.check(`#panel-switches input[data-panel="${id}"]`);
     await pilot.click('#panel-menu summary');
