@@ -148,6 +148,15 @@ test('cockpit: layout at four sizes, HUD, panels, H, mapping editor, observer', 
     assert.match(await pilot.textContent('#map-status'), /not saved: mapping\.axes\[3\] \(surge\)\.deadzone must be 0 to 0\.9/);
     await pilot.click('#map-reset');
     await waitFor(async () => ({ ok: (await lastInput(pilot))?.[3] === 0.5 }), 3000, 'the standard mapping again');
+
+    // The pad unplugged while deflected: its input stops and the console says so; plugged in again, it drives.
+    await pilot.evaluate(() => window.__pad.setConnected(false));
+    await waitFor(async () => ({ ok: (await lastInput(pilot))?.[3] === 0 }), 3000, 'no input from an unplugged pad');
+    await pilot.waitForSelector('#input-notice:not([hidden])', { timeout: 2000 });
+    assert.match(await pilot.textContent('#input-notice'), new RegExp(`gamepad "${PAD_ID.replace(/[()]/g, '\\$&')}" disconnected`));
+    await pilot.evaluate(() => window.__pad.setConnected(true));
+    await waitFor(async () => ({ ok: (await lastInput(pilot))?.[3] === 0.5 }), 3000, 'the pad drives again');
+    await pilot.waitForSelector('#input-notice', { state: 'hidden', timeout: 2000 });
     await pilot.evaluate(() => window.__pad.setAxes([0, 0, 0, 0]));
 
     // The observer at both tablet sizes: the same video, overlays and HUD, nothing that commands.

@@ -87,10 +87,15 @@ export function installVirtualGamepad() {
       pad.buttons[i] = { pressed: value > 0.5, touched: value > 0, value };
       pad.timestamp = performance.now();
     },
+    // Unplugged, the browser lists no pad at all.
+    setConnected(on) {
+      pad.connected = on;
+    },
   };
   Object.defineProperty(Navigator.prototype, 'getGamepads', {
     configurable: true,
     value() {
+      if (!pad.connected) return [null, null, null, null];
       const copy = { ...pad, axes: pad.axes.slice(), buttons: pad.buttons.map((b) => ({ ...b })) };
       return [copy, null, null, null];
     },
