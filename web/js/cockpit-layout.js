@@ -35,6 +35,11 @@ export class CockpitLayout {
     this.togglePanelTool('detections');
     this.togglePanelTool('overlays');
     this.notice = doc.getElementById('input-notice');
+    // The panel menu is a drop-down: a press anywhere else closes it, as menus do.
+    const menu = doc.getElementById('panel-menu');
+    doc.addEventListener('pointerdown', (e) => {
+      if (menu?.open && !menu.contains(e.target)) menu.open = false;
+    });
     doc.defaultView.addEventListener('keydown', (e) => {
       if (e.code !== 'KeyH' || typingInto(e.target) || e.ctrlKey || e.metaKey || e.altKey) return;
       this.setVideoOnly(!doc.body.classList.contains('video-only'));

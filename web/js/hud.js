@@ -24,8 +24,12 @@ export class HudView {
     const prepared = prepareCanvas(this.canvas);
     if (prepared === null) return;
     const { ctx, w, h } = prepared;
+    // A hard 1 px shadow keeps the HUD legible on bright water; a blurred one is an extra
+    // costly pass for Chromium's software renderer, which the tablets and tests may use.
     ctx.shadowColor = SHADOW;
-    ctx.shadowBlur = 3;
+    ctx.shadowBlur = 0;
+    ctx.shadowOffsetX = 1;
+    ctx.shadowOffsetY = 1;
     ctx.lineCap = 'round';
     const scale = Math.max(0.7, Math.min(1.4, h / 540));
     if (Number.isFinite(v.roll) && Number.isFinite(v.pitch)) this.drawLadder(ctx, w, h, v.roll, v.pitch, scale);
@@ -156,7 +160,7 @@ export class HudView {
   drawTrace(ctx, x, y, w, h) {
     const tr = this.model.trace;
     ctx.save();
-    ctx.shadowBlur = 0;
+    ctx.shadowColor = 'transparent';
     ctx.fillStyle = 'rgba(0,0,0,0.35)';
     ctx.fillRect(x, y, w, h);
     if (tr.length >= 2) {
@@ -215,7 +219,7 @@ export class HudView {
     ctx.font = `700 ${Math.round(14 * s)}px ui-monospace, 'DejaVu Sans Mono', monospace`;
     const tw = ctx.measureText(text).width + 10 * s;
     ctx.save();
-    ctx.shadowBlur = 0;
+    ctx.shadowColor = 'transparent';
     ctx.fillStyle = 'rgba(0,0,0,0.55)';
     ctx.fillRect(cx - tw / 2, cy - 9 * s, tw, 18 * s);
     ctx.restore();
