@@ -51,7 +51,8 @@ add_library(scorpion_cli STATIC tools/ScorpionCli.cpp tools/DetectCommand.cpp)
 target_link_libraries(scorpion_cli PUBLIC scorpion_server scorpion_scenario PRIVATE scorpion_warnings)
 # The evaluation tools: labelled sets from the renderer, detectors scored on them.
 target_sources(scorpion_cli PRIVATE tools/CliArgs.cpp tools/DatasetTruthSource.cpp
-               tools/EvalCommand.cpp tools/SynthCommand.cpp tools/MavlinkCommand.cpp)
+               tools/EvalCommand.cpp tools/SynthCommand.cpp tools/MavlinkCommand.cpp
+               tools/SensorsCommand.cpp)
 target_link_libraries(scorpion_cli PUBLIC scorpion_sim_dataset scorpion_perception_eval)
 
 add_executable(scorpion tools/scorpion_main.cpp)

@@ -14,6 +14,8 @@ add_subdirectory(safety)
 add_subdirectory(backend)
 add_subdirectory(mavlink)
 add_subdirectory(rig)
+add_subdirectory(sensors)
+add_subdirectory(sim/devices)
 
 # Frames, the simulator's cameras, perception and media (OpenCV, GStreamer) are libraries
 # beside, not inside, scorpion_vehicle, so the control loop and its tests never link a codec.

@@ -13,6 +13,7 @@
 #include "server/tools/DetectCommand.hpp"
 #include "server/tools/EvalCommand.hpp"
 #include "server/tools/MavlinkCommand.hpp"
+#include "server/tools/SensorsCommand.hpp"
 #include "server/tools/SynthCommand.hpp"
 #include "vehicle/control/AllocationStage.hpp"
 #include "vehicle/scenario/ScenarioRunner.hpp"
@@ -42,6 +43,8 @@ const char* kUsage =
     "                         precision, recall, F1, AP@0.5, mAP@0.5:0.95, confusion matrix\n"
     "  mavlink decode|encode|messages [--in FILE] [--hex]\n"
     "                         MAVLink frames to JSON lines and back (scorpion mavlink --help)\n"
+    "  sensors [--bus /dev/i2c-1] [--simulated] [--json]\n"
+    "                         read the Pi's depth (Bar02/Bar30) and hull (BMP388/390) sensors\n"
     "  version                versions of this tool and of the wire protocol\n";
 
 // `--config FILE` among the arguments: removed from them and loaded (the built-in layout and
@@ -200,6 +203,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     if (args[0] == "synth") return synth_command(args, out, err);
     if (args[0] == "eval") return eval_command(args, out, err);
     if (args[0] == "mavlink") return mavlink_command(args, std::cin, out, err);
+    if (args[0] == "sensors") return sensors_command(args, out, err);
     if (args[0] == "config" && args.size() == 3 && args[1] == "check") {
       ServerConfig cfg;
       load_config_file(args[2], cfg);
