@@ -18,6 +18,8 @@ packages=(
   gstreamer1.0-tools gstreamer1.0-libcamera ffmpeg iproute2
   python3-numpy python3-decorator liblbfgsb0 python3-onnx
 )
+# The manipulators' GPIO enables (libgpiod) on the Pi and in the build everywhere.
+packages+=(libgpiod-dev)
 command -v node >/dev/null 2>&1 || packages+=(nodejs)
 command -v npm >/dev/null 2>&1 || packages+=(npm)
 

@@ -16,6 +16,9 @@ add_subdirectory(mavlink)
 add_subdirectory(rig)
 add_subdirectory(sensors)
 add_subdirectory(sim/devices)
+add_subdirectory(manipulator)
+add_subdirectory(manipulator/hw)
+add_subdirectory(sim/arm)
 
 # Frames, the simulator's cameras, perception and media (OpenCV, GStreamer) are libraries
 # beside, not inside, scorpion_vehicle, so the control loop and its tests never link a codec.
