@@ -20,6 +20,7 @@ add_library(scorpion_server STATIC
   WsSession.cpp
   perception/PerceptionConfig.cpp
   perception/PerceptionRoutes.cpp
+  manipulator/ManipulatorService.cpp
   perception/PerceptionService.cpp
   video/CameraFeed.cpp
   video/CameraJson.cpp

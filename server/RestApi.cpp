@@ -8,6 +8,7 @@
 #include "proto/ServerMessages.hpp"
 #include "server/VehicleGateway.hpp"
 #include "server/WsHub.hpp"
+#include "server/manipulator/ManipulatorService.hpp"
 #include "server/perception/PerceptionService.hpp"
 #include "server/recording/RecordingService.hpp"
 #include "server/video/VideoService.hpp"
@@ -259,6 +260,9 @@ const std::vector<RestApi::Route>& RestApi::routes() {
       // Perception (server/perception): answered in its own block of handle().
       {"GET", "/api/v1/detections/counts"},
       {"DELETE", "/api/v1/detections/counts"},
+      // Manipulators (server/manipulator): answered in their own block of handle().
+      {"GET", "/api/v1/manipulators"},
+      {"POST", "/api/v1/manipulators/{arm}"},
   };
   return r;
 }
@@ -362,6 +366,12 @@ void RestApi::handle(const Request& req, Respond respond) {
     respond(json_response(req, http::status::ok, gateway_.thrusters().describe(snap).dump()));
     return;
   }
+  if (route == "GET /manipulators") {
+    const json none = {{"arms", json::array()}};
+    respond(json_response(req, http::status::ok,
+                          (manipulators_ ? manipulators_->state_json() : none).dump()));
+    return;
+  }
   if (route == "GET /openapi.json") {
     respond(json_response(req, http::status::ok, std::string(proto::openapi_document())));
     return;
@@ -416,6 +426,28 @@ void RestApi::handle(const Request& req, Respond respond) {
     lease.release_rest(token);
     gateway_.pilot_lost();
     respond(json_response(req, http::status::ok, json{{"released", true}}.dump()));
+    return;
+  }
+  if (route == "POST /manipulators/{arm}") {
+    std::optional<proto::FieldError> e;
+    if (!body.is_object() || !body.contains("axes")) {
+      e = proto::FieldError{"missing_field",
+                            "send {\"axes\": {\"gripper\": -1}} (velocities in [-1, 1] by axis "
+                            "name, or a list in axis order)",
+                            "axes"};
+    } else if (manipulators_ == nullptr) {
+      e = proto::FieldError{"unknown_arm", "this vehicle has no manipulators", "arm"};
+    } else {
+      e = manipulators_->command(param, body["axes"]);
+    }
+    if (e) {
+      const bool missing = e->code == "unknown_arm";
+      respond(
+          error_response(req, missing ? http::status::not_found : http::status::bad_request, *e));
+      return;
+    }
+    lease.input_received(clock.now_mono_ns());
+    respond(json_response(req, http::status::ok, manipulators_->state_json().dump()));
     return;
   }
   if (route == "PUT /thrusters/{index}") {

@@ -21,6 +21,9 @@ class WebRtcService;
 namespace recording {
 class RecordingService;
 }
+namespace manipulator {
+class ManipulatorService;
+}
 namespace perception {
 class PerceptionService;
 }
@@ -39,6 +42,8 @@ class RestApi {
           video::VideoService* video = nullptr, webrtc::WebRtcService* webrtc = nullptr,
           recording::RecordingService* recordings = nullptr,
           perception::PerceptionService* perception = nullptr);
+  // The arms' routes (GET and POST /api/v1/manipulators...); none without it.
+  void set_manipulators(manipulator::ManipulatorService* m) { manipulators_ = m; }
 
   // The routes this server really serves (tested against proto/openapi.json).
   static const std::vector<Route>& routes();
@@ -57,6 +62,7 @@ class RestApi {
   webrtc::WebRtcService* webrtc_;
   recording::RecordingService* recordings_;
   perception::PerceptionService* perception_;  // detection counts; null = none
+  manipulator::ManipulatorService* manipulators_ = nullptr;
   // Dry runs get a solver of their own: the control loop's is never touched from here.
   vehicle::control::AllocationStage dry_run_;
 };

@@ -46,8 +46,12 @@ Server::Server(net::io_context& ioc, const ServerConfig& cfg, vehicle::control::
                   [this](std::shared_ptr<recording::DetectionLog> log) {
                     perception_.set_detection_log(std::move(log));
                   }),
+      manipulators_(clock, cfg.backend == vehicle::backend::BackendKind::kSim),
       rest_(gateway_, hub_, cfg, &video_, &webrtc_, &recordings_, &perception_),
-      files_(cfg.web_root.empty() ? std::string(SCORPION_WEB_ROOT) : cfg.web_root) {}
+      files_(cfg.web_root.empty() ? std::string(SCORPION_WEB_ROOT) : cfg.web_root) {
+  rest_.set_manipulators(&manipulators_);
+  hub_.set_manipulators(&manipulators_);
+}
 
 void Server::start() {
   error_code ec;
@@ -72,6 +76,7 @@ void Server::start() {
   port_ = acceptor_.local_endpoint().port();
   gateway_.start();
   hub_.start();
+  manipulators_.start();
   do_accept();
 }
 
@@ -88,6 +93,7 @@ void Server::shutdown() {
   // Peers and recordings branch off the cameras: they go while the cameras still play.
   webrtc_.close_all();
   perception_.stop();
+  manipulators_.stop();
   cameras_.end_streams();
   video_.stop();
   gateway_.stop();

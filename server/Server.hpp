@@ -11,6 +11,7 @@
 #include "server/StaticFiles.hpp"
 #include "server/VehicleGateway.hpp"
 #include "server/WsHub.hpp"
+#include "server/manipulator/ManipulatorService.hpp"
 #include "server/perception/PerceptionService.hpp"
 #include "server/recording/RecordingService.hpp"
 #include "server/video/VideoService.hpp"
@@ -63,6 +64,7 @@ class Server {
   perception::PerceptionService perception_;  // after the cameras: its workers go first
   webrtc::WebRtcService webrtc_;
   recording::RecordingService recordings_;
+  manipulator::ManipulatorService manipulators_;  // its own 100 Hz thread
   RestApi rest_;
   StaticFiles files_;
   unsigned short port_ = 0;

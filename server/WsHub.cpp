@@ -2,6 +2,7 @@
 
 #include "proto/ServerMessages.hpp"
 #include "server/WsSession.hpp"
+#include "server/manipulator/ManipulatorService.hpp"
 
 namespace scorpion::server {
 
@@ -81,6 +82,14 @@ void WsHub::tick() {
     const auto text = std::make_shared<const std::string>(j.dump());
     for (auto& [id, weak] : sessions_) {
       if (auto s = weak.lock()) s->send_telemetry(text);
+    }
+    if (manipulators_ != nullptr && !manipulators_->empty() && telemetry_seq_ % 2 == 0) {
+      nlohmann::json m = manipulators_->state_json();
+      m["type"] = "manipulators";
+      const auto arms = std::make_shared<const std::string>(m.dump());
+      for (auto& [id, weak] : sessions_) {
+        if (auto s = weak.lock()) s->send_manipulators(arms);
+      }
     }
   }
   // Fixed-rate schedule: the next tick is due one period after the last one was due.

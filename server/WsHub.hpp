@@ -10,6 +10,9 @@
 namespace scorpion::server {
 
 class WsSession;
+namespace manipulator {
+class ManipulatorService;
+}
 
 // Every WebSocket client: telemetry pushed at a fixed rate and detections as cameras produce
 // them (serialised once for all, newest wins per client and per camera), state changes and
@@ -32,6 +35,9 @@ class WsHub {
   void broadcast_state();
   [[nodiscard]] std::size_t size() const { return sessions_.size(); }
   [[nodiscard]] double telemetry_hz() const { return hz_; }
+  // The arms: their state goes out with every other telemetry tick; sessions command them.
+  void set_manipulators(manipulator::ManipulatorService* m) { manipulators_ = m; }
+  [[nodiscard]] manipulator::ManipulatorService* manipulators() const { return manipulators_; }
 
  private:
   void tick();
@@ -44,6 +50,7 @@ class WsHub {
   std::uint64_t last_cycle_ = 0;
   std::map<std::uint64_t, std::weak_ptr<WsSession>> sessions_;
   bool stopped_ = false;
+  manipulator::ManipulatorService* manipulators_ = nullptr;
 };
 
 }  // namespace scorpion::server

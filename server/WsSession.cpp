@@ -4,6 +4,7 @@
 #include "proto/ServerMessages.hpp"
 #include "server/VehicleGateway.hpp"
 #include "server/WsHub.hpp"
+#include "server/manipulator/ManipulatorService.hpp"
 #include "server/perception/PerceptionService.hpp"
 #include "server/webrtc/WebRtcService.hpp"
 
@@ -172,9 +173,31 @@ bool WsSession::handle_webrtc(std::string_view text, std::int64_t id) {
   return true;
 }
 
+bool WsSession::handle_manipulator(std::string_view text, std::int64_t id) {
+  auto* arms = hub_.manipulators();
+  if (arms == nullptr || text.find("\"manipulator\"") == std::string_view::npos) return false;
+  const json j = json::parse(text, nullptr, false);
+  if (!j.is_object() || j.value("type", std::string()) != "manipulator") return false;
+  if (j.contains("id") && j["id"].is_number_integer()) id = j["id"].get<std::int64_t>();
+  if (!greeted_) {
+    reply_error({"missing_field", "send a hello before manipulator commands", "type"}, id);
+  } else if (!is_pilot()) {
+    reply_error({"not_pilot", "only the pilot's console drives the manipulators", "type"}, id);
+  } else if (!j.contains("arm") || !j["arm"].is_string()) {
+    reply_error({"missing_field", "name the arm: {\"arm\": \"stinger\"}", "arm"}, id);
+  } else if (!j.contains("axes")) {
+    reply_error(
+        {"missing_field", "send the axes' velocities: {\"axes\": {\"gripper\": -1}}", "axes"}, id);
+  } else if (auto e = arms->command(j["arm"].get<std::string>(), j["axes"])) {
+    reply_error(*e, id);
+  }
+  return true;
+}
+
 void WsSession::handle_text(std::string_view text) {
   std::int64_t id = 0;
   if (handle_webrtc(text, id)) return;
+  if (handle_manipulator(text, id)) return;
   auto msg = proto::parse_client_message(text, &id);
   if (auto* err = std::get_if<proto::FieldError>(&msg)) {
     reply_error(*err, id);

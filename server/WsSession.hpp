@@ -41,6 +41,10 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
   void send_telemetry(std::shared_ptr<const std::string> msg);
   // Detections of one camera: newest wins per camera, like telemetry.
   void send_detections(const std::string& camera, std::shared_ptr<const std::string> msg);
+  // The arms' state: newest wins, like telemetry.
+  void send_manipulators(std::shared_ptr<const std::string> msg) {
+    send_latest("manipulators", std::move(msg));
+  }
   // Server shutdown: closes the socket, which ends every pending operation (thread-safe).
   void shutdown();
   [[nodiscard]] std::uint64_t id() const { return id_; }
@@ -64,6 +68,8 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
   void on_write(error_code ec, std::size_t n);
   void finish();
   bool handle_webrtc(std::string_view text, std::int64_t id);
+  // {"type": "manipulator", "arm", "axes"}: the pilot's arm velocities; only errors answer.
+  bool handle_manipulator(std::string_view text, std::int64_t id);
   // set_preprocess / set_yolo: the pilot's, checked and applied by PerceptionService as REST.
   void handle_perception(const proto::SetPerceptionMsg& m);
   void ping_tick();
