@@ -20,6 +20,7 @@ add_library(scorpion_server STATIC
   WsSession.cpp
   perception/PerceptionConfig.cpp
   perception/PerceptionRoutes.cpp
+  manipulator/ManipulatorService.cpp
   perception/PerceptionService.cpp
   video/CameraFeed.cpp
   video/CameraJson.cpp
@@ -63,7 +64,8 @@ target_link_libraries(scorpion_cli PUBLIC scorpion_server scorpion_scenario PRIV
 # The evaluation tools: labelled sets from the renderer, detectors scored on them.
 target_sources(scorpion_cli PRIVATE tools/CliArgs.cpp tools/DatasetTruthSource.cpp
                tools/EvalCommand.cpp tools/SynthCommand.cpp tools/MavlinkCommand.cpp
-               tools/UserCommand.cpp)
+               tools/UserCommand.cpp
+               tools/SensorsCommand.cpp)
 target_link_libraries(scorpion_cli PUBLIC scorpion_sim_dataset scorpion_perception_eval)
 
 add_executable(scorpion tools/scorpion_main.cpp)
