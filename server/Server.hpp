@@ -67,7 +67,7 @@ class Server {
   perception::PerceptionService perception_;  // after the cameras: its workers go first
   webrtc::WebRtcService webrtc_;
   recording::RecordingService recordings_;
-  auth::AuthService auth_;  // logins, and who may make which request
+  auth::AuthService auth_;                        // logins, and who may make which request
   manipulator::ManipulatorService manipulators_;  // its own 100 Hz thread
   RestApi rest_;
   StaticFiles files_;
