@@ -55,15 +55,85 @@ EOF
 )
 [ ${#files[@]} -gt 0 ] || { echo "no translation units of proto/, server/, vehicle/ in $db"; exit 1; }
 
+# A result cache: a translation unit whose compile command, source and every header it
+# includes (from ninja's dependency log, so the build must be up to date), clang-tidy version and
+# .clang-tidy are unchanged since a clean run is not checked again. Paths are taken relative to
+# the checkout, so a fresh clone elsewhere hits too. Only clean results are stored: a finding is
+# reported on every run until it is fixed. SCORPION_TIDY_CACHE=off disables it.
+cache=${SCORPION_TIDY_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/scorpion-clang-tidy}
+salt=$( (clang-tidy --version; cat "$root/.clang-tidy") | sha256sum | cut -d' ' -f1)
+declare -A key_of=()
+if [ "$cache" != off ]; then
+  mkdir -p "$cache"
+  while read -r f k; do key_of[$f]=$k; done < <(
+    (cd "$build" && ninja -t deps) | python3 -c '
+import hashlib, json, os, sys
+db, root, build, salt, files = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4], sys.argv[5:]
+deps, cur = {}, None
+for line in sys.stdin:
+    if not line.startswith(" "):
+        cur = line.split(":")[0]
+        deps[cur] = [] if "VALID" in line else None
+    elif cur and deps[cur] is not None and line.strip():
+        deps[cur].append(os.path.normpath(os.path.join(build, line.strip())))
+digest = {}
+def content(path):
+    if path not in digest:
+        try:
+            digest[path] = hashlib.sha256(open(path, "rb").read()).hexdigest()
+        except OSError:
+            digest[path] = "missing"
+    return digest[path]
+wanted = set(files)
+for e in json.load(open(db)):
+    f = e["file"]
+    if f not in wanted:
+        continue
+    wanted.discard(f)
+    cmd = e["command"]
+    obj = cmd.split(" -o ")[1].split(" ")[0]
+    d = deps.get(obj)
+    if d is None:
+        continue  # never built, or stale dependencies: always checked
+    h = hashlib.sha256((salt + cmd.replace(root, "@ROOT@")).encode())
+    for path in sorted(set(d) | {f}):
+        h.update((path.replace(root, "@ROOT@") + " " + content(path) + "\n").encode())
+    print(f, h.hexdigest())
+' "$db" "$root" "$build" "$salt" "${files[@]}"
+  )
+fi
+export root build cache
+
+# One translation unit (and its cache key, or none): prints its findings and exits non-zero on
+# a parse error; stores the key when clean.
+check_one() {
+  local out status=0
+  out=$(clang-tidy -p "$build" --quiet --extra-arg=-w \
+    --header-filter="^$root/(proto|server|vehicle)/" "$1" 2>&1) || status=$?
+  printf '%s\n' "$out"
+  if [ -n "${2:-}" ] && [ "$status" -eq 0 ] && ! grep -qE "^$root/.*: (warning|error):" <<<"$out"; then
+    : >"$cache/$2"
+  fi
+  return "$status"
+}
+export -f check_one
+todo=()
+for f in "${files[@]}"; do
+  k=${key_of[$f]:-}
+  if [ -n "$k" ] && [ -f "$cache/$k" ]; then continue; fi
+  todo+=("$f" "$k")
+done
+
 out=$(mktemp)
 trap 'rm -f "$out"' EXIT
 start=$(date +%s)
 # Diagnostics only from our own headers; clang-tidy exits non-zero on a parse error, which must
 # fail the check too (xargs then exits 123).
 status=0
-printf '%s\n' "${files[@]}" |
-  xargs -P "$jobs" -n 1 clang-tidy -p "$build" --quiet --extra-arg=-w \
-    --header-filter="^$root/(proto|server|vehicle)/" >"$out" 2>&1 || status=$?
+if [ ${#todo[@]} -gt 0 ]; then
+  printf '%s\n' "${todo[@]}" |
+    xargs -d '\n' -P "$jobs" -n 2 bash -c 'check_one "$1" "$2"' _ >"$out" 2>&1 || status=$?
+fi
 elapsed=$(( $(date +%s) - start ))
 
 findings=$(grep -E "^$root/.*: (warning|error):" "$out" | sort -u || true)
@@ -74,5 +144,6 @@ if [ -n "$findings" ] || [ "$status" -ne 0 ]; then
   printf '%s\n' "$findings"
   exit 1
 fi
-echo "clang-tidy: ${#files[@]} translation units clean in ${elapsed} s ($jobs jobs);" \
+echo "clang-tidy: ${#files[@]} translation units clean ($(( ${#todo[@]} / 2 )) checked, the rest" \
+  "unchanged since a clean run) in ${elapsed} s ($jobs jobs); cache: $cache;" \
   "not parsed by clang 14: ${unparsed[*]:-none}"
