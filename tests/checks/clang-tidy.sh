@@ -27,7 +27,9 @@
 # CMAKE_EXPORT_COMPILE_COMMANDS is on). Usage: tests/checks/clang-tidy.sh [BUILD_DIR]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
-build=${1:-$root/build/release}
+# Absolute, so that the cache keys (which hold the headers' paths) are the same however it is named.
+build=$(cd "${1:-$root/build/release}" 2>/dev/null && pwd) ||
+  { echo "${1:-$root/build/release}: no such build folder: configure with cmake --preset release first"; exit 1; }
 jobs=${CLANG_TIDY_JOBS:-2}
 command -v clang-tidy >/dev/null || { echo "clang-tidy is missing: apt-get install clang-tidy"; exit 1; }
 db=$build/compile_commands.json
