@@ -201,8 +201,10 @@ test('cockpit: layout at four sizes, HUD, panels, H, mapping editor, observer', 
 
     // Request to pilot: the vehicle's answer, whatever it is, is shown.
     await observer.click('#request-pilot');
-    await observer.waitForFunction(() => !/asking/.test(document.getElementById('request-status').textContent) &&
-      document.getElementById('request-status').textContent !== '', null, { timeout: 5000 });
+    // The button records the vehicle's answer when it comes; the status line beside it is shared
+    // with the tools (a snapshot pressed above may still report into it), so it is no signal.
+    await observer.waitForFunction(() => document.getElementById('request-pilot').dataset.answer !== undefined,
+      null, { timeout: 10000 });
     const answer = await observer.textContent('#request-status');
     assert.ok(answer.length > 0, 'the answer to request_pilot is shown');
     console.log(`request_pilot answer: ${answer}`);
