@@ -73,7 +73,9 @@ test('an absurd frame (over 1 MiB) closes only that connection; the server goes 
   await c.open();
   c.send('{"type":"hello","name":"' + 'x'.repeat(1100 * 1024) + '"}');
   const { code } = await c.closed;
-  assert.equal(code, 1009);
+  // 1009 when the close frame is read; 1006 when the server's close meets the rest of the frame
+  // still in flight and the kernel resets the connection before the client reads the close.
+  assert.ok(code === 1009 || code === 1006, `closed with ${code}`);
   const d = new Client(server.url, server.validators);
   await d.open();
   assert.equal((await d.hello('observer', 'after')).role, 'observer');
