@@ -119,11 +119,11 @@ check_one() {
   return "$status"
 }
 export -f check_one
-todo=()
+pending=()
 for f in "${files[@]}"; do
   k=${key_of[$f]:-}
   if [ -n "$k" ] && [ -f "$cache/$k" ]; then continue; fi
-  todo+=("$f" "$k")
+  pending+=("$f" "$k")
 done
 
 out=$(mktemp)
@@ -132,8 +132,8 @@ start=$(date +%s)
 # Diagnostics only from our own headers; clang-tidy exits non-zero on a parse error, which must
 # fail the check too (xargs then exits 123).
 status=0
-if [ ${#todo[@]} -gt 0 ]; then
-  printf '%s\n' "${todo[@]}" |
+if [ ${#pending[@]} -gt 0 ]; then
+  printf '%s\n' "${pending[@]}" |
     xargs -d '\n' -P "$jobs" -n 2 bash -c 'check_one "$1" "$2"' _ >"$out" 2>&1 || status=$?
 fi
 elapsed=$(( $(date +%s) - start ))
@@ -146,6 +146,6 @@ if [ -n "$findings" ] || [ "$status" -ne 0 ]; then
   printf '%s\n' "$findings"
   exit 1
 fi
-echo "clang-tidy: ${#files[@]} translation units clean ($(( ${#todo[@]} / 2 )) checked, the rest" \
+echo "clang-tidy: ${#files[@]} translation units clean ($(( ${#pending[@]} / 2 )) checked, the rest" \
   "unchanged since a clean run) in ${elapsed} s ($jobs jobs); cache: $cache;" \
   "not parsed by clang 14: ${unparsed[*]:-none}"
