@@ -65,6 +65,9 @@ json telemetry_json(const ControlSnapshot& s, std::uint64_t seq, const PilotInfo
   j["seq"] = seq;
   j["internal"] = {{"pressure_pa", s.state.internal_pressure_pa},
                    {"temperature_c", s.state.internal_temperature_c}};
+  if (s.state.internal_humidity_pct >= 0) {
+    j["internal"]["humidity_pct"] = s.state.internal_humidity_pct;
+  }
   j["power"] = {{"voltage_v", s.state.bus_voltage_v}, {"current_a", s.state.bus_current_a}};
   j["leak"] = s.state.leak;
   json thrusters = json::array();
@@ -120,13 +123,16 @@ json state_message(bool armed, vehicle::control::ControlMode mode, bool input_st
 }
 
 json alert_json(std::uint64_t id, const vehicle::control::ControlEvent& e) {
-  return {{"type", "alert"},
-          {"id", id},
-          {"severity", std::string(to_string(e.severity))},
-          {"code", std::string(e.code_str())},
-          {"message", std::string(e.message_str())},
-          {"t_mono_ns", e.t_mono_ns},
-          {"t_utc_us", e.t_utc_us}};
+  json j = {{"type", "alert"},
+            {"id", id},
+            {"severity", std::string(to_string(e.severity))},
+            {"code", std::string(e.code_str())},
+            {"message", std::string(e.message_str())},
+            {"t_mono_ns", e.t_mono_ns},
+            {"t_utc_us", e.t_utc_us}};
+  // Only a condition is in force or over; an event just happened.
+  if (e.condition) j["active"] = e.alert_active;
+  return j;
 }
 
 json ws_error(const FieldError& e, std::int64_t id) {

@@ -39,7 +39,10 @@ add_library(scorpion_server STATIC
   auth/Authorizer.cpp
   auth/PasswordHasher.cpp
   auth/Role.cpp
-  auth/SessionTokens.cpp)
+  auth/SessionTokens.cpp
+  alerts/AlertBook.cpp
+  alerts/AlertsConfig.cpp
+  faults/FaultService.cpp)
 target_include_directories(scorpion_server PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(scorpion_server PUBLIC BOOST_ASIO_SEPARATE_COMPILATION
                            BOOST_BEAST_SEPARATE_COMPILATION BOOST_ASIO_NO_DEPRECATED

@@ -9,6 +9,7 @@
 #include "server/VehicleGateway.hpp"
 #include "server/WsHub.hpp"
 #include "server/auth/AuthService.hpp"
+#include "server/faults/FaultService.hpp"
 #include "server/manipulator/ManipulatorService.hpp"
 #include "server/perception/PerceptionService.hpp"
 #include "server/recording/RecordingService.hpp"
@@ -269,6 +270,12 @@ const std::vector<RestApi::Route>& RestApi::routes() {
       // Manipulators (server/manipulator): answered in their own block of handle().
       {"GET", "/api/v1/manipulators"},
       {"POST", "/api/v1/manipulators/{arm}"},
+      // The simulator's faults (server/faults): answered by FaultService::handle.
+      {"GET", "/api/v1/sim/faults"},
+      {"PUT", "/api/v1/sim/faults/{name}"},
+      {"DELETE", "/api/v1/sim/faults/{name}"},
+      // Alerts (server/alerts through the gateway): the pilot's acknowledgement.
+      {"POST", "/api/v1/alerts/{id}/ack"},
   };
   return r;
 }
@@ -291,6 +298,7 @@ void RestApi::handle(const Request& req, Respond respond) {
     return;
   }
   if (perception_ != nullptr && perception_->handle(req, path, respond)) return;
+  if (faults_ != nullptr && faults_->handle(req, path, respond)) return;
 
   bool path_known = false;
   bool method_known = false;
@@ -349,8 +357,9 @@ void RestApi::handle(const Request& req, Respond respond) {
   }
   if (route == "GET /alerts") {
     json a = json::array();
-    for (const auto& x : gateway_.recent_alerts()) a.push_back(x);
-    respond(json_response(req, http::status::ok, json{{"alerts", a}}.dump()));
+    for (const auto& x : gateway_.alerts().history()) a.push_back(x);
+    respond(json_response(req, http::status::ok,
+                          json{{"alerts", a}, {"active", gateway_.alerts().active_json()}}.dump()));
     return;
   }
   if (route == "GET /config") {
@@ -461,6 +470,26 @@ void RestApi::handle(const Request& req, Respond respond) {
     }
     lease.input_received(clock.now_mono_ns());
     respond(json_response(req, http::status::ok, manipulators_->state_json().dump()));
+    return;
+  }
+  if (route == "POST /alerts/{id}/ack") {
+    std::uint64_t id = 0;
+    const auto [end, ec] = std::from_chars(param.data(), param.data() + param.size(), id);
+    if (ec != std::errc() || end != param.data() + param.size() || id == 0) {
+      respond(error_response(
+          req, http::status::bad_request,
+          {"bad_type", "the alert id in the path must be a positive integer", "id"}));
+      return;
+    }
+    if (auto e = gateway_.acknowledge_alert(id, lease.info().name)) {
+      respond(error_response(
+          req, e->code == "unknown_alert" ? http::status::not_found : http::status::conflict, *e));
+      return;
+    }
+    lease.input_received(clock.now_mono_ns());
+    respond(json_response(
+        req, http::status::ok,
+        json{{"acknowledged", id}, {"active", gateway_.alerts().active_json()}}.dump()));
     return;
   }
   if (route == "PUT /thrusters/{index}") {

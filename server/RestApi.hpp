@@ -30,6 +30,9 @@ class PerceptionService;
 namespace auth {
 class AuthService;
 }
+namespace faults {
+class FaultService;
+}
 
 // The REST API under /api/v1. Reads answer at once from the newest snapshot; commands go to
 // the control loop and are answered when it has applied them.
@@ -47,6 +50,8 @@ class RestApi {
           perception::PerceptionService* perception = nullptr);
   // The arms' routes (GET and POST /api/v1/manipulators...); none without it.
   void set_manipulators(manipulator::ManipulatorService* m) { manipulators_ = m; }
+  // The simulator's faults (GET /api/v1/sim/faults, PUT/DELETE .../{name}).
+  void set_faults(faults::FaultService* f) { faults_ = f; }
 
   // The routes this server really serves (tested against proto/openapi.json).
   static const std::vector<Route>& routes();
@@ -70,6 +75,7 @@ class RestApi {
   perception::PerceptionService* perception_;  // detection counts; null = none
   auth::AuthService* auth_ = nullptr;
   manipulator::ManipulatorService* manipulators_ = nullptr;
+  faults::FaultService* faults_ = nullptr;
   // Dry runs get a solver of their own: the control loop's is never touched from here.
   vehicle::control::AllocationStage dry_run_;
 };

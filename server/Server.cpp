@@ -48,10 +48,13 @@ Server::Server(net::io_context& ioc, const ServerConfig& cfg, vehicle::control::
                   }),
       auth_(ioc.get_executor(), clock, cfg.auth),
       manipulators_(clock, cfg.backend == vehicle::backend::BackendKind::kSim),
+      faults_(ioc, gateway_, hub_, video_, cfg),
       rest_(gateway_, hub_, cfg, &video_, &webrtc_, &recordings_, &perception_),
       files_(cfg.web_root.empty() ? std::string(SCORPION_WEB_ROOT) : cfg.web_root) {
   rest_.set_manipulators(&manipulators_);
   hub_.set_manipulators(&manipulators_);
+  rest_.set_faults(&faults_);
+  hub_.set_faults(&faults_);
   rest_.set_auth(&auth_);
 }
 
@@ -150,7 +153,17 @@ void Server::start_stream(tcp::socket socket, const Request& req) {
 
 std::optional<Response> Server::refuse(const Request& req) {
   const std::string_view target(req.target().data(), req.target().size());
-  return auth_.refuse(req, std::string(target.substr(0, target.find('?'))));
+  const std::string path(target.substr(0, target.find('?')));
+  if (hub_.tether_down() && websocket::is_upgrade(req) && path == "/ws") {
+    Response r = json_response(
+        req, http::status::service_unavailable,
+        proto::rest_error(
+            {"tether_down", hub_.tether_reason() + "; the console reconnects when it is back", ""})
+            .dump());
+    r.set(http::field::retry_after, "1");
+    return r;
+  }
+  return auth_.refuse(req, path);
 }
 
 void Server::start_websocket(tcp::socket socket, Request req) {

@@ -12,6 +12,7 @@
 #include "server/VehicleGateway.hpp"
 #include "server/WsHub.hpp"
 #include "server/auth/AuthService.hpp"
+#include "server/faults/FaultService.hpp"
 #include "server/manipulator/ManipulatorService.hpp"
 #include "server/perception/PerceptionService.hpp"
 #include "server/recording/RecordingService.hpp"
@@ -69,6 +70,7 @@ class Server {
   recording::RecordingService recordings_;
   auth::AuthService auth_;                        // logins, and who may make which request
   manipulator::ManipulatorService manipulators_;  // its own 100 Hz thread
+  faults::FaultService faults_;                   // the simulator's instructor tools
   RestApi rest_;
   StaticFiles files_;
   unsigned short port_ = 0;

@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "server/ThrusterLayoutJson.hpp"
+#include "server/alerts/AlertsConfig.hpp"
 #include "server/video/CameraJson.hpp"
 #include "vehicle/sim/HydroParams.hpp"
 #include "vehicle/sim/SensorProfiles.hpp"
@@ -415,6 +416,10 @@ void apply_config_json(const json& j, ServerConfig& cfg, const std::string& orig
                                                                                  origin);
       continue;
     }
+    if (section == "alerts") {  // server/alerts/AlertsConfig: the supervisor's thresholds
+      alerts::apply_alerts_section(body, cfg.control, origin);
+      continue;
+    }
     if (section == "thrusters") {  // an array of thrusters in output order
       cfg.thrusters = thruster_layout_from_json(body, origin);
       continue;
@@ -462,7 +467,7 @@ std::string config_reference() {
   }
   o << video::camera_keys_reference();
   o << thruster_keys_reference() << perception::perception_keys_reference()
-    << auth::auth_keys_reference();
+    << auth::auth_keys_reference() << alerts::alerts_keys_reference();
   return o.str();
 }
 
@@ -475,6 +480,7 @@ json config_json(const ServerConfig& cfg) {
   j["perception"] = perception::perception_json(cfg.perception);
   j["auth"] = auth::auth_section_json(cfg.auth);
   j["pilot"] = auth::pilot_section_json(cfg.auth);
+  j["alerts"] = alerts::alerts_section_json(cfg.control);
   return j;
 }
 

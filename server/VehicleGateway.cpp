@@ -1,5 +1,7 @@
 #include "server/VehicleGateway.hpp"
 
+#include <iostream>
+
 #include "proto/ServerMessages.hpp"
 
 namespace scorpion::server {
@@ -8,7 +10,6 @@ using vehicle::control::ControlCommand;
 using vehicle::control::ControlEvent;
 
 namespace {
-constexpr std::size_t kAlertHistory = 200;
 constexpr std::int64_t kCommandTimeoutNs = 2'000'000'000;
 }  // namespace
 
@@ -19,7 +20,8 @@ VehicleGateway::VehicleGateway(net::io_context& ioc, vehicle::control::ControlLo
       timer_(ioc),
       lease_(static_cast<std::int64_t>(cfg.auth.lease_timeout_s * 1e9)),
       params_(cfg),
-      thrusters_(cfg.thrusters, cfg.allocation.bus_voltage_v) {}
+      thrusters_(cfg.thrusters, cfg.allocation.bus_voltage_v),
+      alerts_(cfg.control.alerts.repeat_s) {}
 
 void VehicleGateway::set_parameter(const std::string& name, const nlohmann::json& value,
                                    const std::string& field, ParameterDone done) {
@@ -107,6 +109,18 @@ void VehicleGateway::raise_alert(vehicle::safety::AlertSeverity sev, std::string
   dispatch(e, 0);
 }
 
+std::optional<proto::FieldError> VehicleGateway::acknowledge_alert(std::uint64_t alert_id,
+                                                                   const std::string& by) {
+  nlohmann::json msg;
+  if (auto err =
+          alerts_.acknowledge(alert_id, by, clock_.now_mono_ns(), clock_.now_utc_us(), msg)) {
+    return err;
+  }
+  std::clog << "scorpiond: alert " << alert_id << " acknowledged by " << by << "\n";
+  if (alert_listener_) alert_listener_(msg);
+  return std::nullopt;
+}
+
 void VehicleGateway::dispatch(const ControlEvent& e, std::uint64_t seq) {
   if (e.kind == ControlEvent::Kind::kCommandResult) {
     const auto it = pending_.find(e.command_id);
@@ -118,10 +132,15 @@ void VehicleGateway::dispatch(const ControlEvent& e, std::uint64_t seq) {
     return;
   }
   if (e.kind == ControlEvent::Kind::kAlert) {
-    alerts_.push_back(proto::alert_json(++alert_ids_, e));
-    if (alerts_.size() > kAlertHistory) alerts_.pop_front();
+    const nlohmann::json msg = alerts_.record(e, clock_.now_mono_ns());
+    // The server's own log has every alert, raised and cleared, as one line each.
+    std::clog << "scorpiond: alert " << msg["id"] << " " << msg["severity"].get<std::string>()
+              << " " << msg["code"].get<std::string>() << (e.alert_active ? "" : " cleared") << ": "
+              << msg["message"].get<std::string>() << "\n";
+    if (alert_listener_) alert_listener_(msg);
+    return;
   }
-  if (listener_) listener_(e, e.kind == ControlEvent::Kind::kAlert ? alert_ids_ : seq);
+  if (listener_) listener_(e, seq);
 }
 
 void VehicleGateway::poll() {
@@ -153,6 +172,9 @@ void VehicleGateway::poll() {
     }
   }
   if (lease_.expire_rest(now)) pilot_lost();
+  for (const auto& m : alerts_.due_repeats(now)) {
+    if (alert_listener_) alert_listener_(m);
+  }
   if (stopped_) return;
   timer_.expires_after(std::chrono::milliseconds(5));
   timer_.async_wait([this](error_code ec) {

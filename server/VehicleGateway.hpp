@@ -9,6 +9,7 @@
 #include "server/ParameterTable.hpp"
 #include "server/PilotLease.hpp"
 #include "server/ThrusterPanel.hpp"
+#include "server/alerts/AlertBook.hpp"
 #include "vehicle/control/ControlLoop.hpp"
 
 namespace scorpion::server {
@@ -22,6 +23,8 @@ class VehicleGateway {
   using Done = std::function<void(const vehicle::control::ControlEvent&)>;
   using Listener = std::function<void(const vehicle::control::ControlEvent&, std::uint64_t seq)>;
   using PilotListener = std::function<void()>;
+  // An alert message (raised, repeated, cleared) or an alert_ack, for every client.
+  using AlertListener = std::function<void(const nlohmann::json&)>;
 
   // Answers a parameter change: an error, or the persistence report (ParameterTable::persist).
   using ParameterDone =
@@ -54,13 +57,16 @@ class VehicleGateway {
   bool snapshot(vehicle::control::ControlSnapshot& out) const {
     return loop_.snapshots().read(out);
   }
-  [[nodiscard]] const std::deque<nlohmann::json>& recent_alerts() const { return alerts_; }
+  [[nodiscard]] const alerts::AlertBook& alerts() const { return alerts_; }
+  // The pilot acknowledges a critical alert: every console is told (its sound stops).
+  std::optional<proto::FieldError> acknowledge_alert(std::uint64_t alert_id, const std::string& by);
   // Raise an alert from the network side (same ids and history as the loop's alerts).
   void raise_alert(vehicle::safety::AlertSeverity sev, std::string_view code,
                    std::string_view message);
 
   void on_event(Listener l) { listener_ = std::move(l); }
   void on_pilot(PilotListener l) { pilot_listener_ = std::move(l); }
+  void on_alert(AlertListener l) { alert_listener_ = std::move(l); }
   [[nodiscard]] const vehicle::core::Clock& clock() const { return clock_; }
   // The running value (parameters may have changed it since start-up).
   [[nodiscard]] double input_timeout_s() const { return params_.config().control.input_timeout_s; }
@@ -77,14 +83,14 @@ class VehicleGateway {
   ThrusterPanel thrusters_;
   std::uint64_t next_id_ = 1;
   std::uint64_t cursor_ = 0;
-  std::uint64_t alert_ids_ = 0;
   struct Pending {
     Done done;
     std::int64_t deadline_ns;
   };
   std::map<std::uint64_t, Pending> pending_;
-  std::deque<nlohmann::json> alerts_;
+  alerts::AlertBook alerts_;
   Listener listener_;
+  AlertListener alert_listener_;
   PilotListener pilot_listener_;
   bool stopped_ = false;
 };

@@ -9,15 +9,12 @@ namespace scorpion::server {
 using vehicle::control::ControlEvent;
 
 WsHub::WsHub(net::io_context& ioc, VehicleGateway& gateway, double telemetry_hz)
-    : gateway_(gateway), timer_(ioc), hz_(telemetry_hz) {
-  gateway_.on_event([this](const ControlEvent& e, std::uint64_t seq) {
-    if (e.kind == ControlEvent::Kind::kAlert) {
-      broadcast(proto::alert_json(seq, e));
-    } else {
-      broadcast(proto::state_message(e.armed, e.mode, e.input_stale, gateway_.lease().info(),
-                                     e.t_mono_ns, e.t_utc_us));
-    }
+    : gateway_(gateway), timer_(ioc), hz_(telemetry_hz), ioc_(ioc) {
+  gateway_.on_event([this](const ControlEvent& e, std::uint64_t /*seq*/) {
+    broadcast(proto::state_message(e.armed, e.mode, e.input_stale, gateway_.lease().info(),
+                                   e.t_mono_ns, e.t_utc_us));
   });
+  gateway_.on_alert([this](const nlohmann::json& msg) { broadcast(msg); });
   gateway_.on_pilot([this] { broadcast_state(); });
 }
 
@@ -45,19 +42,40 @@ void WsHub::leave(std::uint64_t id) {
   sessions_.erase(id);
 }
 
+void WsHub::deliver(std::function<void()> send) {
+  if (delay_.count() <= 0) {
+    send();
+    return;
+  }
+  auto t = std::make_shared<net::steady_timer>(ioc_, delay_);
+  t->async_wait([this, t, send = std::move(send)](error_code ec) {
+    if (!ec && !stopped_) send();
+  });
+}
+
+void WsHub::set_tether_down(bool down, const std::string& reason) {
+  tether_down_ = down;
+  tether_reason_ = reason;
+  if (down) close_all();
+}
+
 void WsHub::broadcast(const nlohmann::json& msg) {
   // Serialised once, shared by every session.
   const auto text = std::make_shared<const std::string>(msg.dump());
-  for (auto& [id, weak] : sessions_) {
-    if (auto s = weak.lock(); s && s->greeted()) s->send_reliable(text);
-  }
+  deliver([this, text] {
+    for (auto& [id, weak] : sessions_) {
+      if (auto s = weak.lock(); s && s->greeted()) s->send_reliable(text);
+    }
+  });
 }
 
 void WsHub::broadcast_detections(const std::string& camera, const nlohmann::json& msg) {
   const auto text = std::make_shared<const std::string>(msg.dump());
-  for (auto& [id, weak] : sessions_) {
-    if (auto s = weak.lock(); s && s->greeted()) s->send_detections(camera, text);
-  }
+  deliver([this, camera, text] {
+    for (auto& [id, weak] : sessions_) {
+      if (auto s = weak.lock(); s && s->greeted()) s->send_detections(camera, text);
+    }
+  });
 }
 
 nlohmann::json WsHub::state_message() const {
@@ -80,9 +98,11 @@ void WsHub::tick() {
     nlohmann::json j = proto::telemetry_json(snap, ++telemetry_seq_, gateway_.lease().info());
     j["type"] = "telemetry";
     const auto text = std::make_shared<const std::string>(j.dump());
-    for (auto& [id, weak] : sessions_) {
-      if (auto s = weak.lock()) s->send_telemetry(text);
-    }
+    deliver([this, text] {
+      for (auto& [id, weak] : sessions_) {
+        if (auto s = weak.lock()) s->send_telemetry(text);
+      }
+    });
     if (manipulators_ != nullptr && !manipulators_->empty() && telemetry_seq_ % 2 == 0) {
       nlohmann::json m = manipulators_->state_json();
       m["type"] = "manipulators";

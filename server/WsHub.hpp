@@ -1,8 +1,11 @@
 #pragma once
 
+#include <chrono>
+#include <functional>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "server/Net.hpp"
 #include "server/VehicleGateway.hpp"
@@ -12,6 +15,9 @@ namespace scorpion::server {
 class WsSession;
 namespace manipulator {
 class ManipulatorService;
+}
+namespace faults {
+class FaultService;
 }
 
 // Every WebSocket client: telemetry pushed at a fixed rate and detections as cameras produce
@@ -38,9 +44,21 @@ class WsHub {
   // The arms: their state goes out with every other telemetry tick; sessions command them.
   void set_manipulators(manipulator::ManipulatorService* m) { manipulators_ = m; }
   [[nodiscard]] manipulator::ManipulatorService* manipulators() const { return manipulators_; }
+  // The simulator's faults (server/faults) that sessions inject and clear.
+  void set_faults(faults::FaultService* f) { faults_ = f; }
+  [[nodiscard]] faults::FaultService* faults() const { return faults_; }
+  // The simulated tether: down cuts every socket (as a cable would, without a close frame)
+  // and new /ws upgrades are refused with the reason until it is up again; a delay holds
+  // back everything sent to the consoles by that much.
+  void set_tether_down(bool down, const std::string& reason);
+  [[nodiscard]] bool tether_down() const { return tether_down_; }
+  [[nodiscard]] const std::string& tether_reason() const { return tether_reason_; }
+  void set_delay(std::chrono::milliseconds d) { delay_ = d; }
 
  private:
   void tick();
+  // Runs send now, or after the simulated tether's delay.
+  void deliver(std::function<void()> send);
 
   VehicleGateway& gateway_;
   net::steady_timer timer_;
@@ -51,6 +69,11 @@ class WsHub {
   std::map<std::uint64_t, std::weak_ptr<WsSession>> sessions_;
   bool stopped_ = false;
   manipulator::ManipulatorService* manipulators_ = nullptr;
+  faults::FaultService* faults_ = nullptr;
+  net::io_context& ioc_;
+  bool tether_down_ = false;
+  std::string tether_reason_;
+  std::chrono::milliseconds delay_{0};
 };
 
 }  // namespace scorpion::server

@@ -1,10 +1,12 @@
 #include "server/WsSession.hpp"
 
+#include "proto/FaultMessages.hpp"
 #include "proto/ProtocolVersion.hpp"
 #include "proto/ServerMessages.hpp"
 #include "server/VehicleGateway.hpp"
 #include "server/WsHub.hpp"
 #include "server/auth/AuthService.hpp"
+#include "server/faults/FaultService.hpp"
 #include "server/manipulator/ManipulatorService.hpp"
 #include "server/perception/PerceptionService.hpp"
 #include "server/webrtc/WebRtcService.hpp"
@@ -222,10 +224,63 @@ bool WsSession::handle_manipulator(std::string_view text, std::int64_t id) {
   return true;
 }
 
+bool WsSession::handle_faults(std::string_view text, std::int64_t id) {
+  auto parsed = proto::parse_fault_message(text, id);
+  if (!parsed) return false;
+  if (auto* err = std::get_if<proto::FieldError>(&*parsed)) {
+    reply_error(*err, id);
+    return true;
+  }
+  if (!greeted_) {
+    reply_error({"missing_field", "send a hello first", "type"}, id);
+    return true;
+  }
+  if (auto* ack = std::get_if<proto::AckAlertMsg>(&*parsed)) {
+    if (!is_pilot()) {
+      reply_error({"not_pilot", "only the pilot acknowledges alerts", "type"}, id);
+    } else if (auto e = gateway_.acknowledge_alert(ack->alert_id, gateway_.lease().info().name)) {
+      reply_error(*e, id);
+    } else {
+      answer(true, "ack_alert", "alert " + std::to_string(ack->alert_id) + " acknowledged", "", id);
+    }
+    return true;
+  }
+  const bool set = std::holds_alternative<proto::SetFaultMsg>(*parsed);
+  const char* command = set ? "set_fault" : "clear_fault";
+  if (!allowed(command, id)) return true;
+  // With accounts, an admin may inject from any console; without, only the pilot's seat.
+  if (auth_ == nullptr && !is_pilot()) {
+    reply_error(
+        {"not_pilot", "only the pilot's console injects faults (or an admin's login)", "type"}, id);
+    return true;
+  }
+  auto* faults = hub_.faults();
+  if (faults == nullptr) {
+    reply_error({"faults_unsupported", "this server has no fault injection", "type"}, id);
+    return true;
+  }
+  auto done = [self = shared_from_this(), id, command](const std::optional<proto::FieldError>& e) {
+    net::post(self->ws_.get_executor(), [self, id, command, e] {
+      if (e) {
+        self->reply_error(*e, id);
+      } else {
+        self->answer(true, command, std::string(command) + " done", "", id);
+      }
+    });
+  };
+  if (auto* m = std::get_if<proto::SetFaultMsg>(&*parsed)) {
+    faults->set(m->fault, m->body, done);
+  } else {
+    faults->clear(std::get<proto::ClearFaultMsg>(*parsed).fault, done);
+  }
+  return true;
+}
+
 void WsSession::handle_text(std::string_view text) {
   std::int64_t id = 0;
   if (handle_webrtc(text, id)) return;
   if (handle_manipulator(text, id)) return;
+  if (handle_faults(text, id)) return;
   auto msg = proto::parse_client_message(text, &id);
   if (auto* err = std::get_if<proto::FieldError>(&msg)) {
     reply_error(*err, id);

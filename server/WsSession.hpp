@@ -78,6 +78,8 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
   void finish();
   bool handle_webrtc(std::string_view text, std::int64_t id);
   // {"type": "manipulator", "arm", "axes"}: the pilot's arm velocities; only errors answer.
+  // set_fault, clear_fault (the instructor, simulator only) and ack_alert (the pilot).
+  bool handle_faults(std::string_view text, std::int64_t id);
   bool handle_manipulator(std::string_view text, std::int64_t id);
   // set_preprocess / set_yolo: the pilot's, checked and applied by PerceptionService as REST.
   void handle_perception(const proto::SetPerceptionMsg& m);

@@ -16,7 +16,7 @@ struct RouteRule {
 
 // First match wins; a route not listed needs kRead for GET and kCommand otherwise, so a route
 // added later is never open by accident.
-constexpr std::array<RouteRule, 20> kRoutes{{
+constexpr std::array<RouteRule, 22> kRoutes{{
     {"POST", "/api/v1/login", Permission::kPublic},
     {"POST", "/api/v1/logout", Permission::kPublic},
     {"GET", "/api/v1/auth", Permission::kPublic},
@@ -37,6 +37,8 @@ constexpr std::array<RouteRule, 20> kRoutes{{
     {"DELETE", "/api/v1/users/{name}", Permission::kDestructive},
     {"DELETE", "/api/v1/detections/counts", Permission::kCommand},
     {"POST", "/api/v1/pilot", Permission::kCommand},
+    {"*", "/api/v1/sim/faults/{name}", Permission::kDestructive},   // the instructor: pilot, admin
+    {"POST", "/api/v1/alerts/{id}/ack", Permission::kDestructive},  // the pilot's word
 }};
 
 struct MessageRule {
@@ -44,7 +46,7 @@ struct MessageRule {
   Permission needs;
 };
 
-constexpr std::array<MessageRule, 17> kMessages{{
+constexpr std::array<MessageRule, 20> kMessages{{
     {"hello", Permission::kRead},
     {"hello_pilot", Permission::kCommand},  // a hello with role pilot: the seat, never anonymous
     {"webrtc_start", Permission::kRead},
@@ -62,6 +64,9 @@ constexpr std::array<MessageRule, 17> kMessages{{
     {"set_yolo", Permission::kCommand},
     {"set_thruster", Permission::kDestructive},
     {"set_parameter", Permission::kDestructive},
+    {"set_fault", Permission::kDestructive},
+    {"clear_fault", Permission::kDestructive},
+    {"ack_alert", Permission::kDestructive},
 }};
 
 }  // namespace

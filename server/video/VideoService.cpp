@@ -96,6 +96,19 @@ void VideoService::start(const std::vector<vehicle::media::capture::CameraConfig
   }
 }
 
+bool VideoService::set_camera_fault(const std::string& id, bool lost, bool on) {
+  const auto feed = find(id);
+  if (!feed || feed->pipeline() == nullptr) return false;
+  auto* synthetic = feed->pipeline()->synthetic_feed();
+  if (synthetic == nullptr) return false;
+  if (lost) {
+    synthetic->set_paused(on);
+  } else {
+    synthetic->set_frozen(on);
+  }
+  return true;
+}
+
 bool VideoService::attach_mjpeg(const std::shared_ptr<CameraFeed>& feed, std::string& error) {
   std::weak_ptr<CameraFeed> weak = feed;
   auto on_jpeg = [weak](const CameraFeed::EncodedFrame& f) {

@@ -49,6 +49,12 @@ class VideoService {
   // GET /api/v1/cameras, /api/v1/cameras/<id>, /api/v1/cameras/<id>/stats.
   void handle_rest(const Request& req, const std::string& path, Respond respond);
 
+  // The simulator's camera faults: a lost camera stops sending frames (the watchdog then says
+  // so and restarts it, with back-off), a frozen one repeats its last picture. False when the
+  // camera is not a synthetic one.
+  bool set_camera_fault(const std::string& id, bool lost, bool on);
+  [[nodiscard]] bool has_camera(const std::string& id) const { return find(id) != nullptr; }
+
  private:
   std::shared_ptr<CameraFeed> find(const std::string& id) const;
   // Hangs the plain and the overlay MJPEG branch on the feed's camera; false with error.

@@ -20,6 +20,9 @@ set_tests_properties(browser.video_units PROPERTIES LABELS "browser;unit" TIMEOU
 add_test(NAME browser.detection_list_units
          COMMAND ${SCORPION_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/detection-list-units.test.mjs)
 set_tests_properties(browser.detection_list_units PROPERTIES LABELS "browser;unit" TIMEOUT 60)
+add_test(NAME browser.alerts_units
+         COMMAND ${SCORPION_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/alerts-units.test.mjs)
+set_tests_properties(browser.alerts_units PROPERTIES LABELS "browser;unit" TIMEOUT 60)
 add_test(NAME browser.cockpit_units
          COMMAND ${SCORPION_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/cockpit-units.test.mjs)
 set_tests_properties(browser.cockpit_units PROPERTIES LABELS "browser;unit" TIMEOUT 60)
@@ -43,6 +46,9 @@ if(SCORPION_BROWSER_TESTS)
     ENVIRONMENT "SCORPIOND=$<TARGET_FILE:scorpiond>;SCORPION_ARTIFACTS=${CMAKE_BINARY_DIR}/artifacts")
   add_test(NAME browser.cockpit COMMAND ${SCORPION_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/cockpit.test.mjs)
   set_tests_properties(browser.cockpit PROPERTIES LABELS browser TIMEOUT 200 RESOURCE_LOCK chromium
+    ENVIRONMENT "SCORPIOND=$<TARGET_FILE:scorpiond>;SCORPION_ARTIFACTS=${CMAKE_BINARY_DIR}/artifacts")
+  add_test(NAME browser.alerts COMMAND ${SCORPION_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/alerts.test.mjs)
+  set_tests_properties(browser.alerts PROPERTIES LABELS browser TIMEOUT 200 RESOURCE_LOCK chromium
     ENVIRONMENT "SCORPIOND=$<TARGET_FILE:scorpiond>;SCORPION_ARTIFACTS=${CMAKE_BINARY_DIR}/artifacts")
   # WebRTC: in a loopback-only network namespace (unshare -n as root, -rn otherwise).
   add_test(NAME browser.webrtc

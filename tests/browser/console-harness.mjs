@@ -191,14 +191,15 @@ export async function checkAgreement(page, port, label, log) {
 }
 
 /** Debian's Chromium, headless, with HOST mapped to loopback; a profile of its own under dir. */
-export async function launchChromium(dir, viewport) {
+// extraArgs: e.g. --autoplay-policy=no-user-gesture-required, for a page whose sound is tested.
+export async function launchChromium(dir, viewport, extraArgs = []) {
   const { chromium } = await import('playwright-core');
   return chromium.launchPersistentContext(path.join(dir, 'chromium'), {
     executablePath: CHROMIUM,
     headless: true,
     viewport,
     args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update',
-      '--disable-sync', '--no-first-run', `--host-resolver-rules=MAP ${HOST} 127.0.0.1`],
+      '--disable-sync', '--no-first-run', `--host-resolver-rules=MAP ${HOST} 127.0.0.1`, ...extraArgs],
   });
 }
 

@@ -8,7 +8,7 @@ import dgram from 'node:dgram';
 import { mkdtempSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
-import { Client, pushInput, schemaValidators, sleep, startServer, waitFor } from './lib/scorpiond.mjs';
+import { Client, pushInput, rest, schemaValidators, sleep, startServer, waitFor } from './lib/scorpiond.mjs';
 import { FakeArduSub } from './lib/fake-ardusub.mjs';
 
 let srv;
@@ -98,4 +98,14 @@ test('a pilot arms through ArduSub and drives it with MANUAL_CONTROL; leaving st
   assert.equal(fake.sentBy('MANUAL_CONTROL', t2).length, 0, 'MANUAL_CONTROL stops when the pilot goes');
   assert.equal(fake.sentBy('HEARTBEAT', t2).length, 0, 'and so do the GCS heartbeats');
   assert.deepEqual(pilot.schemaErrors, []);
+});
+
+test('a real vehicle takes no injected faults, and says why', async () => {
+  const list = await rest(srv.url, 'GET', '/sim/faults');
+  assert.equal(list.status, 200);
+  assert.equal(list.json.available, false);
+  assert.match(list.json.reason, /only into the simulator/);
+  const r = await rest(srv.url, 'PUT', '/sim/faults/leak');
+  assert.equal(r.status, 409);
+  assert.equal(r.json.error.code, 'faults_unsupported');
 });

@@ -59,7 +59,8 @@ SimBackend::SimBackend(const sim::SimConfig& config, const core::Clock& clock,
       thruster_count_(layout.size()),
       step_ns_(config_.step_ns()),
       step_s_(static_cast<double>(config_.step_ns()) * 1e-9),
-      command_(allocation::ThrustVector::Zero(layout.size())) {
+      command_(allocation::ThrustVector::Zero(layout.size())),
+      effects_(config_.seed) {
   sim::BodyState s;
   s.position_ned = {0, 0, config_.initial_depth_m};
   const auto q = core::quaternion_from_euler_zyx(0, 0, config_.initial_heading_rad);
@@ -166,6 +167,7 @@ core::VehicleState SimBackend::read(std::int64_t now_mono_ns) {
   s.t_mono_ns = now_mono_ns;
   s.t_utc_us = clock_.now_utc_us() - (clock_.now_mono_ns() - now_mono_ns) / 1000;
   sensors_.sample(now_mono_ns, physics_.state(), s);
+  effects_.apply(faults_, now_mono_ns, s);
   s.bus_voltage_v = thrusters_.bus_voltage_v();
   s.bus_current_a = thrusters_.bus_current_a();
   s.thruster_count = thruster_count_;
@@ -173,6 +175,53 @@ core::VehicleState SimBackend::read(std::int64_t now_mono_ns) {
     s.thrust_n[static_cast<std::size_t>(i)] = thrusters_.delivered()[i];
   }
   return s;
+}
+
+std::error_code SimBackend::set_fault(sim::faults::FaultKind kind,
+                                      const std::array<double, 2>& params,
+                                      std::int64_t now_mono_ns) {
+  using K = sim::faults::FaultKind;
+  if (sim::faults::fault_info(kind).scope != sim::faults::FaultScope::kVehicle) {
+    return std::make_error_code(std::errc::invalid_argument);
+  }
+  const bool thruster_fault = kind == K::kThrusterFailure || kind == K::kThrusterReduced;
+  if (thruster_fault && (params[0] < 0 || params[0] >= thruster_count_)) {
+    return std::make_error_code(std::errc::invalid_argument);
+  }
+  if (!faults_.set(kind, params, now_mono_ns).empty()) {
+    return std::make_error_code(std::errc::invalid_argument);
+  }
+  apply_actuator_faults();
+  return {};
+}
+
+std::error_code SimBackend::clear_fault(sim::faults::FaultKind kind) {
+  if (sim::faults::fault_info(kind).scope != sim::faults::FaultScope::kVehicle) {
+    return std::make_error_code(std::errc::invalid_argument);
+  }
+  faults_.clear(kind);
+  apply_actuator_faults();
+  return {};
+}
+
+void SimBackend::apply_actuator_faults() {
+  using K = sim::faults::FaultKind;
+  // Undo what the faults did before, then apply what is in force now.
+  if (failed_by_fault_ >= 0) thrusters_.set_failed(failed_by_fault_, false);
+  if (reduced_by_fault_ >= 0) thrusters_.set_efficiency(reduced_by_fault_, 1.0);
+  failed_by_fault_ = reduced_by_fault_ = -1;
+  if (faults_.active(K::kThrusterFailure)) {
+    failed_by_fault_ = static_cast<int>(faults_.param(K::kThrusterFailure, 0));
+    thrusters_.set_failed(failed_by_fault_, true);
+  }
+  if (faults_.active(K::kThrusterReduced)) {
+    reduced_by_fault_ = static_cast<int>(faults_.param(K::kThrusterReduced, 0));
+    thrusters_.set_efficiency(reduced_by_fault_, faults_.param(K::kThrusterReduced, 1));
+  }
+  thrusters_.set_supply_sag_v(faults_.active(K::kVoltageSag) ? faults_.param(K::kVoltageSag, 0)
+                                                             : 0.0);
+  thrusters_.set_extra_load_a(faults_.active(K::kOverCurrent) ? faults_.param(K::kOverCurrent, 0)
+                                                              : 0.0);
 }
 
 void SimBackend::publish_pose(std::int64_t now_mono_ns) {

@@ -16,6 +16,8 @@
 #include "vehicle/sim/SimConfig.hpp"
 #include "vehicle/sim/ThrusterModel.hpp"
 #include "vehicle/sim/TruthPose.hpp"
+#include "vehicle/sim/faults/FaultEffects.hpp"
+#include "vehicle/sim/faults/FaultSet.hpp"
 
 namespace scorpion::vehicle::backend {
 
@@ -58,6 +60,14 @@ class SimBackend final : public VehicleBackend {
     return thrusters_.commanded();
   }
 
+  // Faults on demand (vehicle/sim/faults): sensors through FaultEffects, thrusters and the bus
+  // through the thruster model. A thruster fault naming a thruster the layout lacks is
+  // std::errc::invalid_argument.
+  std::error_code set_fault(sim::faults::FaultKind kind, const std::array<double, 2>& params,
+                            std::int64_t now_mono_ns) override;
+  std::error_code clear_fault(sim::faults::FaultKind kind) override;
+  [[nodiscard]] const sim::faults::FaultSet* faults() const override { return &faults_; }
+
   // Steady water current in NED, m/s; std::errc::invalid_argument unless finite and within
   // 3 m/s per component. The gusts carry on on top of it.
   std::error_code set_current_ned(const Eigen::Vector3d& current);
@@ -82,6 +92,8 @@ class SimBackend final : public VehicleBackend {
   static sim::SimConfig validated(const sim::SimConfig& config);
   void go_neutral() { thrusters_.set_neutral(); }
   void publish_pose(std::int64_t now_mono_ns);
+  // Puts the thruster model in line with the thruster and bus faults in force.
+  void apply_actuator_faults();
 
   sim::SimConfig config_;
   const core::Clock& clock_;
@@ -97,6 +109,11 @@ class SimBackend final : public VehicleBackend {
   std::int64_t physics_t_ns_ = 0;
   allocation::ThrustVector command_;
   core::LatestValue<sim::TruthPose> pose_;
+  sim::faults::FaultSet faults_;
+  sim::faults::FaultEffects effects_;
+  // The thrusters the failure and reduced-thrust faults last touched (-1: none).
+  int failed_by_fault_ = -1;
+  int reduced_by_fault_ = -1;
 };
 
 }  // namespace scorpion::vehicle::backend

@@ -4,6 +4,7 @@
 #include <system_error>
 
 #include "vehicle/core/VehicleState.hpp"
+#include "vehicle/sim/faults/FaultSet.hpp"
 
 namespace scorpion::vehicle::backend {
 
@@ -42,6 +43,20 @@ class VehicleBackend {
   // Applies one cycle's outputs. A neutral command is accepted in any state, so a
   // shutdown path can always make the vehicle safe.
   virtual std::error_code write(const core::ActuatorCommand& cmd) = 0;
+
+  // Injected faults (the simulator's instructor tools). A real vehicle has its own faults and
+  // takes none: std::errc::operation_not_supported. A vehicle fault's parameters outside the
+  // catalogue, or a camera or tether fault (the server's), are std::errc::invalid_argument.
+  virtual std::error_code set_fault(sim::faults::FaultKind /*kind*/,
+                                    const std::array<double, 2>& /*params*/,
+                                    std::int64_t /*now_mono_ns*/) {
+    return std::make_error_code(std::errc::operation_not_supported);
+  }
+  virtual std::error_code clear_fault(sim::faults::FaultKind /*kind*/) {
+    return std::make_error_code(std::errc::operation_not_supported);
+  }
+  // The faults in force, or nullptr for a backend that takes none.
+  [[nodiscard]] virtual const sim::faults::FaultSet* faults() const { return nullptr; }
 };
 
 }  // namespace scorpion::vehicle::backend

@@ -1,10 +1,12 @@
 #pragma once
 
+#include <array>
 #include <cstdint>
 
 #include "vehicle/control/ControlMode.hpp"
 #include "vehicle/control/ControlTuning.hpp"
 #include "vehicle/control/PilotInput.hpp"
+#include "vehicle/sim/faults/FaultKind.hpp"
 
 namespace scorpion::vehicle::control {
 
@@ -19,6 +21,8 @@ struct ControlCommand {
     kPilotLost,           // the pilot's socket closed or its lease ran out: neutral now
     kSetThrusterEnabled,  // take a failed thruster out of the plan, or put it back
     kSetTuning,           // new live parameters (gains, limits, shaping), all at once
+    kSetFault,            // the simulator: inject a fault (fault, fault_params)
+    kClearFault,          // the simulator: clear a fault
   };
   Kind kind = Kind::kInput;
   std::uint64_t id = 0;  // echoed in the ControlEvent that answers it (0 = no answer wanted)
@@ -26,7 +30,9 @@ struct ControlCommand {
   PilotInput input{};
   int thruster = -1;  // kSetThrusterEnabled: output index
   bool enabled = true;
-  ControlTuning tuning{};  // kSetTuning
+  ControlTuning tuning{};                                        // kSetTuning
+  sim::faults::FaultKind fault = sim::faults::FaultKind::kLeak;  // kSetFault, kClearFault
+  std::array<double, 2> fault_params{};
 };
 
 }  // namespace scorpion::vehicle::control

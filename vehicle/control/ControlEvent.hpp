@@ -26,6 +26,11 @@ struct ControlEvent {
   bool armed = false;
   ControlMode mode = ControlMode::kManual;
   bool input_stale = true;
+  // kAlert: a condition the health supervisor keeps in force until it clears it (condition),
+  // or a one-off event (a pilot lost, a thruster disabled). A condition is raised or re-graded
+  // (alert_active) or cleared (!alert_active).
+  bool condition = false;
+  bool alert_active = true;
 
   void set_code(std::string_view s) { copy(s, code.data(), code.size()); }
   void set_message(std::string_view s) { copy(s, message.data(), message.size()); }

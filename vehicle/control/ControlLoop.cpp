@@ -20,6 +20,7 @@ ControlLoop::ControlLoop(const ControlLoopConfig& cfg, core::Clock& clock,
       modes_(cfg.gains),
       watchdog_(cfg.input_timeout_s, cfg.failsafe_disarm_s),
       nav_(cfg.nav),
+      supervisor_(cfg.alerts),
       mode_(cfg.initial_mode),
       gain_(cfg.initial_gain),
       timing_(static_cast<int>(cfg.rate_hz), static_cast<std::int64_t>(1e9 / cfg.rate_hz)),
@@ -250,6 +251,10 @@ void ControlLoop::apply(const ControlCommand& cmd, std::int64_t now) {
     case ControlCommand::Kind::kSetTuning:
       set_tuning(cmd.tuning, cmd.id);
       break;
+    case ControlCommand::Kind::kSetFault:
+    case ControlCommand::Kind::kClearFault:
+      set_fault(cmd, now);
+      break;
   }
 }
 
@@ -268,6 +273,77 @@ void ControlLoop::set_thruster_enabled(int thruster, bool enabled, std::uint64_t
                : "a thruster is out of the allocation: it outputs 0 and the others re-plan; "
                  "the axis capacities shrink");
   emit(K::kStateChanged, 0, true, safety::AlertSeverity::kInfo, "thrusters", "changed");
+}
+
+void ControlLoop::set_fault(const ControlCommand& cmd, std::int64_t now) {
+  using K = ControlEvent::Kind;
+  const bool set = cmd.kind == ControlCommand::Kind::kSetFault;
+  const std::error_code ec =
+      set ? backend_.set_fault(cmd.fault, cmd.fault_params, now) : backend_.clear_fault(cmd.fault);
+  if (ec == std::errc::operation_not_supported) {
+    emit(K::kCommandResult, cmd.id, false, safety::AlertSeverity::kInfo, "faults_unsupported",
+         "faults are injected only into the simulator (server.backend sim); this backend is a "
+         "real vehicle");
+    return;
+  }
+  if (ec) {
+    emit(K::kCommandResult, cmd.id, false, safety::AlertSeverity::kInfo, "bad_fault",
+         "the simulator refused the fault: its parameters are out of range or it names a "
+         "thruster the layout lacks (GET /api/v1/sim/faults lists them)");
+    return;
+  }
+  emit(K::kCommandResult, cmd.id, true, safety::AlertSeverity::kInfo, "ok",
+       set ? "fault injected" : "fault cleared");
+  emit(K::kStateChanged, 0, true, safety::AlertSeverity::kInfo, "faults",
+       set ? "injected" : "cleared");
+}
+
+void ControlLoop::supervise(std::int64_t now) {
+  safety::SupervisorInput in;
+  in.state = &snap_.state;
+  in.armed = armed_;
+  in.thrust_feedback = output_.per_thruster() && snap_.state.thruster_count > 0;
+  in.thruster_count = snap_.thruster_count;
+  in.thrust_cmd_n = &snap_.thrust_cmd_n;
+  double sum = 0;
+  for (int i = 0; i < snap_.thruster_count && i < core::kMaxThrusters; ++i) {
+    sum += snap_.current_a[static_cast<std::size_t>(i)];
+  }
+  in.thrusters_current_a = sum;
+  for (const safety::AlertChange& c : supervisor_.update(in, now)) {
+    ControlEvent e;
+    e.kind = ControlEvent::Kind::kAlert;
+    e.t_mono_ns = now;
+    e.t_utc_us = clock_.now_utc_us();
+    e.severity = c.severity;
+    e.set_code(c.code_str());
+    e.set_message(c.message_str());
+    e.condition = true;
+    e.alert_active = c.active;
+    e.armed = armed_;
+    e.mode = mode_;
+    e.input_stale = stale_;
+    events_.push(e);
+    respond(c);
+  }
+}
+
+void ControlLoop::respond(const safety::AlertChange& c) {
+  using K = ControlEvent::Kind;
+  if (!c.active || !armed_) return;
+  if (cfg_.surface_on_leak && c.code_str() == "leak") {
+    if (mode_ != ControlMode::kDepthHold) set_mode(ControlMode::kDepthHold, 0);
+    modes_.set_depth_setpoint(0.0);
+    emit(K::kAlert, 0, true, safety::AlertSeverity::kCritical, "auto_surface",
+         "automatic response to the leak: depth hold with the setpoint at the surface; the "
+         "pilot can still steer and can take over with another mode");
+  } else if (cfg_.hold_on_dvl_loss && c.code_str() == "dvl_lost" &&
+             (mode_ == ControlMode::kManual || mode_ == ControlMode::kStabilize)) {
+    set_mode(ControlMode::kDepthHold, 0);
+    emit(K::kAlert, 0, true, safety::AlertSeverity::kWarning, "auto_depth_hold",
+         "automatic response to the DVL loss: depth hold, so the vehicle keeps its depth while "
+         "the pilot flies by hand");
+  }
 }
 
 void ControlLoop::zero_held_thrust() {
@@ -444,6 +520,10 @@ void ControlLoop::step() {
   snap_.weathervane = sp.weathervane;
   snap_.nav_sigma_m = nav_.estimate().horizontal_sigma_m;
   snap_.loop_period_s = dt;
+  const sim::faults::FaultSet* faults = backend_.faults();
+  snap_.faults_supported = faults != nullptr;
+  snap_.faults = faults != nullptr ? *faults : sim::faults::FaultSet{};
+  supervise(now);
   snapshot_.publish(snap_);
 }
 

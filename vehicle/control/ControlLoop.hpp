@@ -18,6 +18,7 @@
 #include "vehicle/core/EventRing.hpp"
 #include "vehicle/core/LatestValue.hpp"
 #include "vehicle/nav/NavEstimator.hpp"
+#include "vehicle/safety/AlertSupervisor.hpp"
 #include "vehicle/safety/InputWatchdog.hpp"
 
 namespace scorpion::vehicle::control {
@@ -62,6 +63,11 @@ class ControlLoop {
   void set_mode(ControlMode m, std::uint64_t id);
   void set_thruster_enabled(int thruster, bool enabled, std::uint64_t id);
   void set_tuning(const ControlTuning& t, std::uint64_t id);
+  void set_fault(const ControlCommand& cmd, std::int64_t now);
+  // The health supervisor on this cycle's state: its changes become alerts, and the optional
+  // automatic responses act on them.
+  void supervise(std::int64_t now);
+  void respond(const safety::AlertChange& c);
   void zero_held_thrust();
   void go_neutral_and_clear();
   void forget_pilot_input(std::int64_t now);
@@ -82,6 +88,7 @@ class ControlLoop {
   ModeController modes_;
   safety::InputWatchdog watchdog_;
   nav::NavEstimator nav_;
+  safety::AlertSupervisor supervisor_;
 
   core::CommandQueue<ControlCommand, 64> commands_;
   core::LatestValue<ControlSnapshot> snapshot_;

@@ -4,6 +4,7 @@
 #include "vehicle/control/InputMapping.hpp"
 #include "vehicle/control/ModeController.hpp"
 #include "vehicle/nav/NavEstimator.hpp"
+#include "vehicle/safety/SupervisorThresholds.hpp"
 
 namespace scorpion::vehicle::control {
 
@@ -19,6 +20,10 @@ struct ControlLoopConfig {
   InputMappingConfig mapping{};
   ModeGains gains{};
   nav::NavConfig nav{};
+  safety::SupervisorThresholds alerts{};
+  // Optional automatic responses (off by default: the pilot decides).
+  bool surface_on_leak = false;   // on a leak: depth hold with the setpoint at the surface
+  bool hold_on_dvl_loss = false;  // on a DVL loss in manual or stabilize: depth hold
 
   // Throws std::invalid_argument naming the field, the value and what is allowed.
   void validate() const;

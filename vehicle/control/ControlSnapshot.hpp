@@ -5,6 +5,7 @@
 
 #include "vehicle/control/ControlMode.hpp"
 #include "vehicle/core/VehicleState.hpp"
+#include "vehicle/sim/faults/FaultSet.hpp"
 
 namespace scorpion::vehicle::control {
 
@@ -40,7 +41,10 @@ struct ControlSnapshot {
   double north_setpoint_m = 0;
   double east_setpoint_m = 0;
   bool weathervane = false;  // station keeping: the held heading follows the current
-  double nav_sigma_m = 0;    // 1-sigma horizontal uncertainty of state.position_ned
+  // The simulator's injected faults (faults_supported false on a real backend).
+  bool faults_supported = false;
+  sim::faults::FaultSet faults{};
+  double nav_sigma_m = 0;  // 1-sigma horizontal uncertainty of state.position_ned
   double loop_period_s = 0;
   // The measured period over the last completed window of about 1 s (LoopTiming).
   double loop_p50_us = 0;

@@ -77,6 +77,11 @@ class ModeController {
   // button, a mode change, disarm and the failsafes zero it.
   void hold_incremental(const allocation::Wrench& w) { incremental_.hold(w); }
   void zero_incremental() { incremental_.zero(); }
+  // An automatic response moves the depth hold's setpoint (to the surface on a leak).
+  void set_depth_setpoint(double depth_m) {
+    sp_.depth_m = depth_m;
+    sp_.depth_held = true;
+  }
   [[nodiscard]] const allocation::Wrench& incremental_held() const { return incremental_.held(); }
 
  private:

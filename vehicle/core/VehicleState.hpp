@@ -52,6 +52,7 @@ struct VehicleState {
   double depth_m = 0;                  // positive down, from the depth sensor
   double internal_pressure_pa = 101325;
   double internal_temperature_c = 20;
+  double internal_humidity_pct = -1;  // relative humidity in the hull; < 0: no such sensor
   double bus_voltage_v = 0;
   double bus_current_a = 0;
   bool leak = false;

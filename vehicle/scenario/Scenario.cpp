@@ -107,6 +107,44 @@ class ObjectReader {
   std::string path_;
 };
 
+// {"action": "fault", "fault": "leak", "params": {"probe_delay_s": 0}} or clear_fault.
+void parse_fault(const ObjectReader& r, bool set, ScenarioEvent& e) {
+  namespace sf = sim::faults;
+  if (set) {
+    r.allow({"t_s", "action", "fault", "params"});
+  } else {
+    r.allow({"t_s", "action", "fault"});
+  }
+  e.kind = set ? ScenarioEvent::Kind::kFault : ScenarioEvent::Kind::kClearFault;
+  const std::string name = r.string("fault", "", true);
+  const auto kind = sf::fault_from_string(name);
+  if (!kind)
+    fail(r.at("fault"), "'" + name + "' is not a fault; use " + std::string(sf::fault_names()));
+  if (sf::fault_info(*kind).scope != sf::FaultScope::kVehicle) {
+    fail(r.at("fault"), "'" + name +
+                            "' acts on scorpiond's cameras or consoles, which a scenario "
+                            "does not run; inject it over REST instead");
+  }
+  e.fault = *kind;
+  e.fault_params = sf::default_params(*kind);
+  if (!set || !r.has("params")) return;
+  const ObjectReader p(r.get("params"), r.at("params"));
+  const auto& info = sf::fault_info(*kind);
+  for (const auto& item : r.get("params").items()) {
+    bool known = false;
+    for (std::size_t i = 0; i < info.params.size(); ++i) {
+      const auto& fp = info.params[i];
+      if (fp.name.empty() || fp.name != item.key()) continue;
+      known = true;
+      e.fault_params[i] = p.number(item.key(), fp.default_value, fp.min, fp.max, true);
+    }
+    if (!known) fail(p.at(item.key()), "'" + name + "' has no such parameter");
+  }
+  if (const std::string why = sf::check_params(*kind, e.fault_params); !why.empty()) {
+    fail(r.at("params"), why);
+  }
+}
+
 ScenarioEvent parse_event(const json& j, const std::string& path, double duration) {
   const ObjectReader r(j, path);
   ScenarioEvent e;
@@ -162,11 +200,13 @@ ScenarioEvent parse_event(const json& j, const std::string& path, double duratio
     r.allow({"t_s", "action", "ned"});
     e.kind = K::kUsblBias;
     e.vec = r.vec3("ned", -10, 10, true);
+  } else if (action == "fault" || action == "clear_fault") {
+    parse_fault(r, action == "fault", e);
   } else {
     fail(r.at("action"), "'" + action +
                              "' is not an action; use arm, disarm, set_mode, sticks, current, "
                              "gusts, thruster_fail, thruster_repair, thruster_disable, "
-                             "thruster_enable, sensor or usbl_bias");
+                             "thruster_enable, sensor, usbl_bias, fault or clear_fault");
   }
   return e;
 }

@@ -9,6 +9,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "vehicle/sim/SimConfig.hpp"
+#include "vehicle/sim/faults/FaultSet.hpp"
 
 namespace scorpion::vehicle::scenario {
 
@@ -27,6 +28,8 @@ struct ScenarioEvent {
     kThrusterEnable,   // thruster
     kSensor,           // sensor ("dvl" or "usbl"), working
     kUsblBias,         // ned
+    kFault,            // fault, fault_params: injected as scorpiond's REST would
+    kClearFault,       // fault
   };
   double t_s = 0;
   Kind kind = Kind::kArm;
@@ -37,6 +40,8 @@ struct ScenarioEvent {
   int thruster = -1;
   std::string sensor;
   bool working = true;
+  sim::faults::FaultKind fault = sim::faults::FaultKind::kLeak;
+  std::array<double, 2> fault_params{};
 };
 
 // A scripted dive (format in docs/scenarios.md).

@@ -117,6 +117,13 @@ ScenarioReport ScenarioRunner::run(std::vector<TraceRow>* trace) const {
       case K::kUsblBias:
         sim.set_usbl_bias_ned({e.vec[0], e.vec[1], e.vec[2]});
         break;
+      case K::kFault:
+      case K::kClearFault:
+        c.kind = e.kind == K::kFault ? CK::kSetFault : CK::kClearFault;
+        c.fault = e.fault;
+        c.fault_params = e.fault_params;
+        command(c);
+        break;
     }
   };
 
@@ -147,7 +154,10 @@ ScenarioReport ScenarioRunner::run(std::vector<TraceRow>* trace) const {
       if (ev.kind == EK::kCommandResult && !ev.ok) {
         rep.refused.push_back({t, std::string(ev.code_str()), std::string(ev.message_str())});
       } else if (ev.kind == EK::kAlert) {
-        rep.alerts.push_back({t, std::string(ev.code_str()), std::string(ev.message_str())});
+        // A cleared alert is in the report too: when the condition ended is part of the story.
+        rep.alerts.push_back(
+            {t, std::string(ev.code_str()),
+             (ev.alert_active ? "" : "cleared: ") + std::string(ev.message_str())});
       }
     }
 

@@ -43,6 +43,9 @@ void SensorConfig::validate() const {
   sigma("usbl_outlier_sigma_m", usbl_outlier_sigma_m);
   sigma("internal_pressure_sigma_pa", internal_pressure_sigma_pa);
   sigma("internal_temperature_sigma_c", internal_temperature_sigma_c);
+  sigma("internal_humidity_sigma_pct", internal_humidity_sigma_pct);
+  check(internal_humidity_pct >= 0 && internal_humidity_pct <= 100, "internal_humidity_pct",
+        internal_humidity_pct, "0 to 100 %");
   check(std::isfinite(dvl_scale_error) && std::abs(dvl_scale_error) <= 0.2, "dvl_scale_error",
         dvl_scale_error, "-0.2 to 0.2");
   latency("dvl_latency_s", dvl_latency_s);
@@ -85,7 +88,8 @@ bool SensorModel::Pipe::pop_ready(std::int64_t t, InFlight& out) {
   return any;
 }
 
-SensorModel::SensorModel(const SensorConfig& config) : config_(config), rng_(config.seed) {
+SensorModel::SensorModel(const SensorConfig& config)
+    : config_(config), rng_(config.seed), humidity_rng_(config.seed ^ 0x68756d6964ULL) {
   config_.validate();
 }
 
@@ -201,6 +205,10 @@ void SensorModel::sample(std::int64_t t_ns, const BodyState& truth, core::Vehicl
       config_.internal_pressure_pa + noise(config_.internal_pressure_sigma_pa);
   out.internal_temperature_c =
       config_.internal_temperature_c + noise(config_.internal_temperature_sigma_c);
+  out.internal_humidity_pct =
+      std::clamp(config_.internal_humidity_pct +
+                     config_.internal_humidity_sigma_pct * humidity_normal_(humidity_rng_),
+                 0.0, 100.0);
   out.leak = leak_;
 }
 

@@ -51,6 +51,9 @@ struct SensorConfig {
   double internal_pressure_sigma_pa = 2;
   double internal_temperature_c = 25;
   double internal_temperature_sigma_c = 0.01;
+  // A humidity sensor beside it (dry air sealed in at assembly).
+  double internal_humidity_pct = 35;
+  double internal_humidity_sigma_pct = 0.1;
 
   // Throws std::invalid_argument naming the field, its value and the allowed range.
   void validate() const;
@@ -108,6 +111,10 @@ class SensorModel {
 
   SensorConfig config_;
   std::mt19937_64 rng_;
+  // The humidity sensor has a generator of its own, so adding it left every other sensor's
+  // noise sequence (and every seeded run) as it was.
+  std::mt19937_64 humidity_rng_;
+  std::normal_distribution<double> humidity_normal_{0.0, 1.0};
   std::normal_distribution<double> normal_{0.0, 1.0};
   std::uniform_real_distribution<double> uniform_{0.0, 1.0};
   bool started_ = false;

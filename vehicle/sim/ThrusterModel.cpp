@@ -128,6 +128,28 @@ bool ThrusterModel::failed(int i) const {
   return i >= 0 && i < size() && thrusters_[static_cast<std::size_t>(i)].failed;
 }
 
+bool ThrusterModel::set_efficiency(int i, double fraction) {
+  if (i < 0 || i >= size() || !(fraction >= 0 && fraction <= 1)) return false;
+  thrusters_[static_cast<std::size_t>(i)].efficiency = fraction;
+  return true;
+}
+
+double ThrusterModel::efficiency(int i) const {
+  return i >= 0 && i < size() ? thrusters_[static_cast<std::size_t>(i)].efficiency : 0.0;
+}
+
+bool ThrusterModel::set_supply_sag_v(double sag_v) {
+  if (!(sag_v >= 0 && sag_v <= 6)) return false;
+  supply_sag_v_ = sag_v;
+  return true;
+}
+
+bool ThrusterModel::set_extra_load_a(double extra_a) {
+  if (!(extra_a >= 0 && extra_a <= 200)) return false;
+  extra_load_a_ = extra_a;
+  return true;
+}
+
 void ThrusterModel::set_neutral() {
   commanded_.setZero();
 }
@@ -137,7 +159,7 @@ void ThrusterModel::step(double dt) {
   const Bracket b = bracket(bus_voltage_v_);
   const double alpha =
       config_.time_constant_s > 0 ? 1 - std::exp(-dt / config_.time_constant_s) : 1;
-  double current = 0;
+  double current = extra_load_a_;
   for (int i = 0; i < size(); ++i) {
     const auto& m = thrusters_[static_cast<std::size_t>(i)];
     if (!m.running()) {
@@ -145,7 +167,7 @@ void ThrusterModel::step(double dt) {
       continue;
     }
     const double sign = m.reversed ? -1.0 : 1.0;
-    const double target = sign * shape(sign * commanded_[i], b);
+    const double target = m.efficiency * sign * shape(sign * commanded_[i], b);
     double f = delivered_[i] + alpha * (target - delivered_[i]);
     // A sagging bus lowers the ceiling even for thrust already being delivered.
     f = sign * std::clamp(sign * f, -lerp(b.lo->max_reverse_n, b.hi->max_reverse_n, b.w),
@@ -154,7 +176,8 @@ void ThrusterModel::step(double dt) {
     current += current_a(i, f, bus_voltage_v_);
   }
   bus_current_a_ = current;
-  bus_voltage_v_ = config_.supply_voltage_v - config_.source_resistance_ohm * current;
+  bus_voltage_v_ =
+      config_.supply_voltage_v - supply_sag_v_ - config_.source_resistance_ohm * current;
 }
 
 }  // namespace scorpion::vehicle::sim

@@ -43,6 +43,14 @@ class ThrusterModel {
   // no current, until it is repaired. False when i is not a thruster of this layout.
   bool set_failed(int i, bool dead);
   [[nodiscard]] bool failed(int i) const;
+  // A damaged propeller: thruster i delivers this fraction (0-1) of what it would. False when
+  // i is not a thruster or the fraction is outside 0-1.
+  bool set_efficiency(int i, double fraction);
+  [[nodiscard]] double efficiency(int i) const;
+  // The supply failing: its voltage drops by sag_v (0-6 V); an extra load on the bus (a short,
+  // water on a connector) draws extra_a (0-200 A) beside the thrusters. False outside those.
+  bool set_supply_sag_v(double sag_v);
+  bool set_extra_load_a(double extra_a);
   [[nodiscard]] const allocation::ThrustVector& commanded() const { return commanded_; }
 
   // Advances the lag and the bus by dt seconds.
@@ -62,7 +70,8 @@ class ThrusterModel {
   struct Mounting {
     bool reversed;
     bool enabled;
-    bool failed;  // the hardware died at run time (scenarios): it delivers nothing
+    bool failed;            // the hardware died at run time (scenarios): it delivers nothing
+    double efficiency = 1;  // fraction of the thrust it delivers (a damaged propeller)
     [[nodiscard]] bool running() const { return enabled && !failed; }
   };
   // The T200 at one voltage, with its limits precomputed: the hot path only interpolates.
@@ -90,6 +99,8 @@ class ThrusterModel {
   allocation::ThrustVector delivered_;
   double bus_voltage_v_;
   double bus_current_a_ = 0;
+  double supply_sag_v_ = 0;
+  double extra_load_a_ = 0;
 };
 
 }  // namespace scorpion::vehicle::sim

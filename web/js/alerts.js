@@ -72,13 +72,15 @@ export class AlertView {
     const doc = this.listEl.ownerDocument;
     const nodes = items.map((a) => {
       const li = doc.createElement('li');
-      li.className = `alert sev-${a.severity ?? 'info'}${isProminent(a) ? ' prominent' : ''}`;
+      // A clearing notice (active: false) says the condition is over; it is history, not news.
+      const cleared = a.active === false;
+      li.className = `alert sev-${a.severity ?? 'info'}${isProminent(a) && !cleared ? ' prominent' : ''}${cleared ? ' cleared' : ''}`;
       li.dataset.code = a.code ?? '';
       const time = doc.createElement('time');
       time.textContent = utcUsToClock(a.t_utc_us);
       const code = doc.createElement('span');
       code.className = 'alert-code';
-      code.textContent = a.code ?? '';
+      code.textContent = `${a.code ?? ''}${cleared ? ' (cleared)' : ''}`;
       const msg = doc.createElement('span');
       msg.className = 'alert-msg';
       msg.textContent = a.message ?? '';

@@ -307,6 +307,9 @@ export class ConsoleClient extends EventTarget {
       case 'alert':
         this.emit('alert', msg);
         break;
+      case 'alert_ack':
+        this.emit('alert_ack', msg);
+        break;
       case 'detections':
         this.emit('detections', msg);
         break;

@@ -1,5 +1,6 @@
 // Wiring only: builds the client, the input loop and the views, and redraws on new data.
 
+import { AlertBanner } from './alert-banner.js';
 import { AlertStore, AlertView, alertsFromResponse } from './alerts.js';
 import { ConsoleClient, cleanName, socketUrlFor } from './connection.js';
 import { Controls } from './controls.js';
@@ -8,6 +9,7 @@ import { GamepadSource } from './gamepad.js';
 import { MappingStore } from './gamepad-mapping.js';
 import { HudModel } from './hud-model.js';
 import { HudView } from './hud.js';
+import { InstructorPanel } from './instructor-panel.js';
 import { InputLoop } from './input-loop.js';
 import { KEY_BINDINGS, KEY_BUTTONS, KeyboardSource } from './keyboard.js';
 import { MappingEditor } from './mapping-editor.js';
@@ -226,6 +228,24 @@ function main() {
   client.addEventListener('alert', (e) => {
     if (alertStore.add(e.detail)) alertView.render();
   });
+  // The alerts in force as banners over the video, with sound and the pilot's acknowledgement.
+  const alertBanner = new AlertBanner(document.getElementById('alert-slot'), client, {
+    canAck: () => role === 'pilot' && client.isPilot,
+    fetchJson,
+  });
+  // The instructor's faults: a panel of its own, only when the server runs its simulator.
+  if (role === 'pilot') {
+    const instructor = new InstructorPanel(document, client, fetchJson,
+      () => videoPanel.cameras.map((c) => c.id));
+    instructor.load().then((available) => {
+      if (!available) return;
+      layout.panels.add({ id: 'instructor', title: 'Instructor (simulator faults)', element: instructor.el });
+      client.addEventListener('alert', (e) => {
+        if (e.detail.code === 'fault_injected' || e.detail.code === 'fault_cleared') instructor.refresh();
+      });
+      client.addEventListener('state', () => instructor.refresh());
+    });
+  }
   client.addEventListener('welcome', () => {
     fetch('/api/v1/alerts', { cache: 'no-store' })
       .then((r) => (r.ok ? r.json() : []))
@@ -278,8 +298,13 @@ function main() {
     const status = currentStatus(client.state, client.telemetry);
     const self = client.isPilot;
     const ageMs = client.telemetryAgeMs();
-    const prominentAlert = alertStore.latestProminent(client.telemetry?.t_mono_ns ?? null);
-    statusView.render({ link: client.link, telemetryAgeMs: ageMs, status, self, prominentAlert });
+    const newest = alertStore.latestProminent(client.telemetry?.t_mono_ns ?? null);
+    // What the alert banner shows in force (or a clearing notice) is not repeated in the status line.
+    const prominentAlert = newest && (alertBanner.shows(newest) || newest.active === false) ? null : newest;
+    alertBanner.tick();
+    // The leak's own banner (with its acknowledgement) replaces the telemetry's fallback one.
+    const barStatus = alertBanner.alerts.has('leak') ? { ...status, leak: false } : status;
+    statusView.render({ link: client.link, telemetryAgeMs: ageMs, status: barStatus, self, prominentAlert });
     // Figures from a link that is down or silent are history: grey them out.
     document.body.classList.toggle('stale-data', client.link !== 'connected' || ageMs > 1000);
     if (controls !== null) controls.render({ self, status });
@@ -321,7 +346,7 @@ function main() {
 
   client.start();
   // A handle for debugging from the developer tools; nothing in the page depends on it.
-  window.scorpionConsole = { client, inputLoop, history, alertStore, keyboard, paramsView, layout };
+  window.scorpionConsole = { client, inputLoop, history, alertStore, alertBanner, keyboard, paramsView, layout };
 }
 
 guardConsole();

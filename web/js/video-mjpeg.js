@@ -55,14 +55,31 @@ export function boundaryOf(contentType) {
 
 // Streams url; calls onFrame({seq, captureUs, encodeUs, jpeg}) per part until stop().
 export class MjpegReader {
-  constructor(url, onFrame, onProblem = () => {}) {
+  constructor(url, onFrame, onProblem = () => {}, { retryMs = 1000, maxRetryMs = 5000 } = {}) {
     this.url = url;
     this.onFrame = onFrame;
     this.onProblem = onProblem;
     this.controller = null;
+    this.stopped = false;
+    this.retryMs = retryMs;
+    this.maxRetryMs = maxRetryMs;
+    this.backoffMs = retryMs;
+    this.retryTimer = null;
+  }
+
+  // A stream that ends or fails (a camera restarting, the server back after a cut) is opened
+  // again after a back-off of 1, 2, 4 ... 5 s, so the video comes back without a reload.
+  retry() {
+    if (this.stopped || this.retryTimer !== null) return;
+    this.retryTimer = setTimeout(() => {
+      this.retryTimer = null;
+      this.start();
+    }, this.backoffMs);
+    this.backoffMs = Math.min(this.maxRetryMs, this.backoffMs * 2);
   }
 
   async start() {
+    this.stopped = false;
     this.controller = new AbortController();
     try {
       const res = await fetch(this.url, { signal: this.controller.signal, cache: 'no-store' });
@@ -74,6 +91,7 @@ export class MjpegReader {
           // not JSON: the status says enough
         }
         this.onProblem(why);
+        this.retry();
         return;
       }
       const parser = new MultipartParser(boundaryOf(res.headers.get('content-type')) ?? 'scorpionframe');
@@ -82,6 +100,7 @@ export class MjpegReader {
         const { value, done } = await reader.read();
         if (done) break;
         for (const p of parser.push(value)) {
+          this.backoffMs = this.retryMs;
           this.onFrame({
             seq: Number(p.headers['x-frame-seq']),
             captureUs: Number(p.headers['x-capture-time-us']),
@@ -91,12 +110,19 @@ export class MjpegReader {
         }
       }
       this.onProblem('the stream ended');
+      this.retry();
     } catch (err) {
-      if (err.name !== 'AbortError') this.onProblem(String(err));
+      if (err.name !== 'AbortError') {
+        this.onProblem(String(err));
+        this.retry();
+      }
     }
   }
 
   stop() {
+    this.stopped = true;
+    clearTimeout(this.retryTimer);
+    this.retryTimer = null;
     this.controller?.abort();
   }
 }

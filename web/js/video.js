@@ -27,6 +27,24 @@ export class VideoView {
     this.seq = 0;
     this.frames = 0;
     this.busy = false;
+    this.lastFrameMs = null;
+    // A picture that stops is said on the video itself (a camera lost, a stream restarting),
+    // and the notice goes when frames come again.
+    this.stallTimer = setInterval(() => this.checkStall(), 500);
+  }
+
+  checkStall() {
+    if (this.camera === null || this.lastFrameMs === null) return;
+    const silentS = (performance.now() - this.lastFrameMs) / 1000;
+    const stalled = silentS >= 2;
+    if (stalled) {
+      this.el.dataset.stalled = 'true';
+      this.label.textContent = `${this.camera.id}: no picture for ${Math.floor(silentS)} s (waiting for the camera)`;
+    } else if (this.el.dataset.stalled === 'true') {
+      delete this.el.dataset.stalled;
+      delete this.el.dataset.problem;
+      this.label.textContent = `${this.camera.id} ${this.camera.width}x${this.camera.height}`;
+    }
   }
 
   show(camera) {
@@ -35,6 +53,7 @@ export class VideoView {
     this.stopWebRtc();
     this.camera = camera;
     this.seq = 0;
+    this.lastFrameMs = null;
     this.el.dataset.camera = camera?.id ?? '';
     this.label.textContent = camera ? `${camera.id} ${camera.width}x${camera.height}` : 'no camera';
     if (!camera) return;
@@ -136,6 +155,7 @@ export class VideoView {
         bmp.close();
         this.seq = frame.seq;
         this.frames++;
+        this.lastFrameMs = performance.now();
         this.el.dataset.seq = String(frame.seq);
         this.el.dataset.frames = String(this.frames);
         this.el.dataset.captureUs = String(frame.captureUs);

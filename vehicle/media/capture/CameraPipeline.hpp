@@ -105,6 +105,8 @@ class CameraPipeline {
   // A synthetic camera's ground truth by frame PTS (see frame_for_pts); nullptr for others.
   [[nodiscard]] std::shared_ptr<const sim::camera::GroundTruthLog> truth() const;
   [[nodiscard]] Counters counters() const;
+  // A synthetic camera's renderer (the simulator's camera faults act on it); nullptr for others.
+  [[nodiscard]] sim::camera::SyntheticFeed* synthetic_feed() const { return feed_.get(); }
 
  private:
   struct DynamicLink;  // a pad that appears at run time and where it goes

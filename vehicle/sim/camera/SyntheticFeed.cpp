@@ -61,11 +61,21 @@ void SyntheticFeed::push_one() {
   }
   cv::Mat bgr(in.height, in.width, CV_8UC3, map.data, static_cast<std::size_t>(stride));
   const cv::Mat header = bgr;
-  sim::TruthPose pose;
-  if (!pose_ || !pose_(pose)) pose = sim::TruthPose{};
-  view_->render(pose, clock_.now_s(), bgr, objects_);
-  // A renderer that allocated its own image after all: copy it into the buffer.
-  if (bgr.data != header.data) bgr.copyTo(header);
+  if (frozen_ && !last_.empty() && last_.size() == header.size()) {
+    last_.copyTo(header);  // the objects of the frozen picture stay those of its render
+  } else {
+    sim::TruthPose pose;
+    if (!pose_ || !pose_(pose)) pose = sim::TruthPose{};
+    view_->render(pose, clock_.now_s(), bgr, objects_);
+    // A renderer that allocated its own image after all: copy it into the buffer.
+    if (bgr.data != header.data) bgr.copyTo(header);
+    // Frozen from this picture on; a healthy camera keeps no copy.
+    if (frozen_) {
+      header.copyTo(last_);
+    } else if (!last_.empty()) {
+      last_.release();
+    }
+  }
   gst_buffer_unmap(buf, &map);
 
   truth_->record(pts, objects_);

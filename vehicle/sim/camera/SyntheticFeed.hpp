@@ -2,6 +2,8 @@
 
 #include <gst/gst.h>
 
+#include <opencv2/core.hpp>
+
 #include <atomic>
 #include <functional>
 #include <memory>
@@ -33,6 +35,11 @@ class SyntheticFeed {
   // Stops producing (the source "goes silent") without stopping the thread: for watchdog tests
   // and for a renderer that must pause.
   void set_paused(bool p) { paused_ = p; }
+  // Keeps sending the last picture (a camera whose sensor hung): frames go on with new time
+  // stamps, their content and ground truth no longer change.
+  void set_frozen(bool f) { frozen_ = f; }
+  [[nodiscard]] bool paused() const { return paused_; }
+  [[nodiscard]] bool frozen() const { return frozen_; }
   [[nodiscard]] std::uint64_t frames_pushed() const { return pushed_; }
   // Each pushed frame's objects in view, by PTS (for a truth detector and the overlays).
   [[nodiscard]] const std::shared_ptr<GroundTruthLog>& truth() const { return truth_; }
@@ -49,6 +56,8 @@ class SyntheticFeed {
   std::shared_ptr<GroundTruthLog> truth_ = std::make_shared<GroundTruthLog>();
   std::atomic<bool> running_{false};
   std::atomic<bool> paused_{false};
+  std::atomic<bool> frozen_{false};
+  cv::Mat last_;  // the last rendered picture (feed thread only), for a frozen camera
   std::atomic<std::uint64_t> pushed_{0};
   std::vector<GroundTruthObject> objects_;
   std::thread thread_;

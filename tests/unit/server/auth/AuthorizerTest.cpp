@@ -12,7 +12,10 @@ TEST(Authorizer, DestructiveRoutesNeedThePilotOrAnAdmin) {
                                                         {"PUT", "/api/v1/parameters/pid.depth_kp"},
                                                         {"PUT", "/api/v1/thrusters/3"},
                                                         {"POST", "/api/v1/calibration/front/start"},
-                                                        {"DELETE", "/api/v1/logs/dive-1"}}) {
+                                                        {"DELETE", "/api/v1/logs/dive-1"},
+                                                        {"PUT", "/api/v1/sim/faults/leak"},
+                                                        {"DELETE", "/api/v1/sim/faults/leak"},
+                                                        {"POST", "/api/v1/alerts/12/ack"}}) {
     EXPECT_EQ(Authorizer::rest_permission(method, path), Permission::kDestructive) << path;
     EXPECT_TRUE(Authorizer::check(Role::kPilot, false, Permission::kDestructive, "x").allowed);
     EXPECT_TRUE(Authorizer::check(Role::kAdmin, false, Permission::kDestructive, "x").allowed);
@@ -71,6 +74,11 @@ TEST(Authorizer, WebSocketMessages) {
   EXPECT_EQ(Authorizer::ws_permission("input"), Permission::kCommand);
   EXPECT_EQ(Authorizer::ws_permission("set_parameter"), Permission::kDestructive);
   EXPECT_EQ(Authorizer::ws_permission("set_thruster"), Permission::kDestructive);
+  EXPECT_EQ(Authorizer::ws_permission("set_fault"), Permission::kDestructive);
+  EXPECT_EQ(Authorizer::ws_permission("clear_fault"), Permission::kDestructive);
+  EXPECT_EQ(Authorizer::ws_permission("ack_alert"), Permission::kDestructive);
+  // Looking at what can be injected is reading.
+  EXPECT_EQ(Authorizer::rest_permission("GET", "/api/v1/sim/faults"), Permission::kRead);
   EXPECT_EQ(Authorizer::ws_permission("no_such_type"), Permission::kCommand);
   EXPECT_EQ(Authorizer::roles_with(Permission::kCommand), "pilot, admin or script");
 }

@@ -1,7 +1,8 @@
 scorpion_add_unit_test(control StickShaperTest.cpp InputMappingTest.cpp PidTest.cpp
                        ControlLoopTest.cpp IncrementalThrustTest.cpp BumplessTransferTest.cpp
                        ThrustModesTest.cpp StationKeeperTest.cpp StationKeepingLoopTest.cpp
-                       WeathervaneTest.cpp LoopTimingTest.cpp EffortOutputTest.cpp)
+                       WeathervaneTest.cpp LoopTimingTest.cpp EffortOutputTest.cpp
+                       FaultResponseTest.cpp)
 # Its own program: it replaces the global operator new to count allocations.
 add_executable(unit_control_noheap ControlLoopNoHeapTest.cpp)
 target_link_libraries(unit_control_noheap PRIVATE GTest::gtest_main scorpion_warnings scorpion_vehicle

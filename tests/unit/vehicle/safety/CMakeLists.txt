@@ -1,1 +1,2 @@
-# unit tests of safety: scorpion_add_unit_test(safety <files>)
+# unit tests of safety: the health supervisor's rules, pure, on times passed in.
+scorpion_add_unit_test(safety ThresholdLevelTest.cpp AlertSupervisorTest.cpp)

@@ -73,7 +73,32 @@ TEST(ScenarioBehaviour, AThrusterDyingMidDiveIsSurvivedAndDisablingItRestoresThe
   std::vector<TraceRow> rows;
   const auto r = ScenarioRunner(shipped("thruster_dies_mid_dive")).run(&rows);
   EXPECT_TRUE(r.has_alert("thruster_disabled"));
+  // The supervisor saw thruster 1 deliver nothing before the pilot took it out.
+  bool found = false;
+  for (const auto& a : r.alerts) {
+    if (a.code == "thruster_1" && a.message.find("delivers no thrust") != std::string::npos) {
+      found = true;
+      EXPECT_GT(a.t_s, 40.5);
+      EXPECT_LT(a.t_s, 45.0);
+    }
+  }
+  EXPECT_TRUE(found);
   EXPECT_DOUBLE_EQ(r.held_fraction, 1.0);
   EXPECT_LT(r.truth_horizontal_m.max(), 0.15);
   EXPECT_LT(r.depth_m.max(), 0.03);
+}
+
+TEST(ScenarioBehaviour, ALeakAtDepthIsAlertedInTheOrderThePilotSeesIt) {
+  const auto r = ScenarioRunner(shipped("leak_at_depth")).run();
+  double leak = -1, humidity = -1, pressure = -1;
+  for (const auto& a : r.alerts) {
+    if (a.code == "leak" && leak < 0) leak = a.t_s;
+    if (a.code == "hull_humidity" && humidity < 0) humidity = a.t_s;
+    if (a.code == "hull_pressure" && pressure < 0) pressure = a.t_s;
+  }
+  // Probe wet at 11 s, debounced 200 ms; humidity past 70 % and +3 kPa come later.
+  EXPECT_NEAR(leak, 11.2, 0.02);
+  EXPECT_GT(humidity, leak);
+  EXPECT_NEAR(pressure, 10 + 3000.0 / 200, 0.1);
+  EXPECT_TRUE(r.final_armed);  // the pilot decides; no automatic response by default
 }

@@ -1,2 +1,2 @@
 scorpion_add_unit_test(sim HydroParamsTest.cpp RigidBodySimTest.cpp ThrusterModelTest.cpp
-                       SensorModelTest.cpp SimConfigTest.cpp CurrentModelTest.cpp)
+                       SensorModelTest.cpp SimConfigTest.cpp CurrentModelTest.cpp FaultSetTest.cpp)
