@@ -248,8 +248,8 @@ bool WsSession::handle_faults(std::string_view text, std::int64_t id) {
   const bool set = std::holds_alternative<proto::SetFaultMsg>(*parsed);
   const char* command = set ? "set_fault" : "clear_fault";
   if (!allowed(command, id)) return true;
-  // With accounts, an admin may inject from any console; without, only the pilot's seat.
-  if (auth_ == nullptr && !is_pilot()) {
+  // A logged-in pilot or admin may inject from any console; anyone else only from the seat.
+  if (!account_role_ && !is_pilot()) {
     reply_error(
         {"not_pilot", "only the pilot's console injects faults (or an admin's login)", "type"}, id);
     return true;

@@ -116,6 +116,7 @@ test('a leak reaches pilot and observer, repeats until the pilot acknowledges, a
   const after = await rest(server.url, 'GET', '/alerts');
   assert.equal(after.json.active.find((a) => a.code === 'leak'), undefined);
   push.stop();
+  pilot.ws.close(); // the seat is free for the next test's pilot
 });
 
 test('a thruster failing under a pilot who drives is found and named; set_fault over /ws', async () => {
@@ -142,6 +143,7 @@ test('a thruster failing under a pilot who drives is found and named; set_fault 
   pilot.send({ type: 'disarm', id: 6 });
   await pilot.next((m) => m.type === 'ack' && m.id === 6);
   push.stop();
+  pilot.ws.close();
 });
 
 test('an observer cannot inject faults', async () => {

@@ -292,6 +292,12 @@ void ControlLoop::set_fault(const ControlCommand& cmd, std::int64_t now) {
          "thruster the layout lacks (GET /api/v1/sim/faults lists them)");
     return;
   }
+  // Whoever reads the snapshot after this answer must see the fault: publish it now rather
+  // than at the end of the cycle.
+  if (const sim::faults::FaultSet* f = backend_.faults(); f != nullptr) {
+    snap_.faults = *f;
+    snapshot_.publish(snap_);
+  }
   emit(K::kCommandResult, cmd.id, true, safety::AlertSeverity::kInfo, "ok",
        set ? "fault injected" : "fault cleared");
   emit(K::kStateChanged, 0, true, safety::AlertSeverity::kInfo, "faults",

@@ -35,8 +35,12 @@ export class InstructorPanel {
   }
 
   async refresh() {
+    // Answers can overtake each other: only the newest request's answer is shown.
+    const n = (this.fetches = (this.fetches ?? 0) + 1);
     try {
-      this.status = await this.fetchJson('/api/v1/sim/faults');
+      const status = await this.fetchJson('/api/v1/sim/faults');
+      if (n !== this.fetches) return;
+      this.status = status;
       this.render();
     } catch {
       // The next injection or the next connect tries again.

@@ -243,7 +243,10 @@ function main() {
       client.addEventListener('alert', (e) => {
         if (e.detail.code === 'fault_injected' || e.detail.code === 'fault_cleared') instructor.refresh();
       });
-      client.addEventListener('state', () => instructor.refresh());
+      // What other consoles and scripts inject shows within a couple of seconds.
+      setInterval(() => {
+        if (layout.panels.isOpen('instructor')) instructor.refresh();
+      }, 2000);
     });
   }
   client.addEventListener('welcome', () => {
