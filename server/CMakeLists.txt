@@ -22,6 +22,7 @@ add_library(scorpion_server STATIC
   perception/PerceptionRoutes.cpp
   manipulator/ManipulatorService.cpp
   perception/PerceptionService.cpp
+  video/CameraCalibration.cpp
   video/CameraFeed.cpp
   video/CameraJson.cpp
   video/MjpegSession.cpp
@@ -53,6 +54,7 @@ target_link_libraries(scorpion_server PUBLIC PkgConfig::SODIUM)
 
 # Track ids and per-class counts on every camera's detections (PerceptionService).
 target_link_libraries(scorpion_server PUBLIC scorpion_perception_tracking)
+target_link_libraries(scorpion_server PUBLIC scorpion_calibration)
 
 add_executable(scorpiond main.cpp)
 target_link_libraries(scorpiond PRIVATE scorpion_server scorpion_warnings)
@@ -65,8 +67,9 @@ target_link_libraries(scorpion_cli PUBLIC scorpion_server scorpion_scenario PRIV
 target_sources(scorpion_cli PRIVATE tools/CliArgs.cpp tools/DatasetTruthSource.cpp
                tools/EvalCommand.cpp tools/SynthCommand.cpp tools/MavlinkCommand.cpp
                tools/UserCommand.cpp
-               tools/SensorsCommand.cpp)
-target_link_libraries(scorpion_cli PUBLIC scorpion_sim_dataset scorpion_perception_eval)
+               tools/SensorsCommand.cpp tools/CalibrateCommand.cpp)
+target_link_libraries(scorpion_cli PUBLIC scorpion_sim_dataset scorpion_perception_eval
+                      scorpion_calibration)
 
 add_executable(scorpion tools/scorpion_main.cpp)
 target_link_libraries(scorpion PRIVATE scorpion_cli scorpion_warnings)

@@ -39,7 +39,7 @@ Server::Server(net::io_context& ioc, const ServerConfig& cfg, vehicle::control::
       gateway_(ioc, loop, clock, cfg),
       hub_(ioc, gateway_, cfg.telemetry_hz),
       cameras_(clock, ice_addresses(cfg), cfg.webrtc_test_camera),
-      video_(ioc, hub_, gateway_, clock, cameras_),
+      video_(ioc, hub_, gateway_, clock, cameras_, cfg.calibration_dir),
       perception_(ioc, hub_, cameras_),
       webrtc_(ioc, cameras_),
       recordings_(ioc, cameras_, gateway_, cfg.recording_dir,

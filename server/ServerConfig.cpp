@@ -281,6 +281,11 @@ const std::vector<Key>& keys() {
           "folder the vehicle records video into (created when missing)",
           [](auto& c) -> auto& { return c.recording_dir; }),
       bound(
+          "calibration", "dir", "string", 0, 0,
+          "folder of the cameras' calibration files, <camera id>.yml (scorpion calibrate); "
+          "GET /api/v1/cameras publishes a camera's file once it exists; empty = none",
+          [](auto& c) -> auto& { return c.calibration_dir; }),
+      bound(
           "sim", "seed", "integer", 0, 9.007199254740991e15, "simulator random seed (sensor noise)",
           [](auto& c) -> auto& { return c.sim.seed; }),
       bound(

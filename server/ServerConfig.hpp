@@ -34,6 +34,8 @@ struct ServerConfig {
   std::string webrtc_ice_addresses;          // comma-separated; empty = every up interface
   std::string webrtc_ice_loopback = "auto";  // auto: 127.0.0.1 only when nothing else; always
   std::string recording_dir = "recordings";
+  // The cameras' calibration files, <id>.yml (scorpion calibrate); empty = none used.
+  std::string calibration_dir = "calibration";
   std::string webrtc_test_camera;  // id of an extra test-pattern camera (benches, tests)
   // The `mavlink` section: the Pixhawk's link and scorpiond as its ground station (used when
   // backend is ardusub).

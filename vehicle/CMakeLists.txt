@@ -23,6 +23,8 @@ add_subdirectory(sim/arm)
 # Frames, the simulator's cameras, perception and media (OpenCV, GStreamer) are libraries
 # beside, not inside, scorpion_vehicle, so the control loop and its tests never link a codec.
 add_subdirectory(image)
+add_subdirectory(calibration)
+add_subdirectory(measure)
 add_subdirectory(perception)
 add_subdirectory(sim/render)
 add_subdirectory(sim/camera)

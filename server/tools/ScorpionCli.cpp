@@ -10,6 +10,7 @@
 
 #include "proto/ProtocolVersion.hpp"
 #include "server/ServerConfig.hpp"
+#include "server/tools/CalibrateCommand.hpp"
 #include "server/tools/DetectCommand.hpp"
 #include "server/tools/EvalCommand.hpp"
 #include "server/tools/MavlinkCommand.hpp"
@@ -40,6 +41,10 @@ const char* kUsage =
     "--help)\n"
     "  synth --kind markers|cracks|objects --count N --seed S --out DIR\n"
     "                         a labelled set (PNG, YOLO labels, truth sidecars) from the renderer\n"
+    "  synth --kind chessboard --count N --seed S --out DIR [--camera front|wide]\n"
+    "                         calibration views of a 9x6 board (25 mm) and the true lens\n"
+    "  calibrate --dir DIR --board 9x6 --square 0.025 [--out FILE.yml] [--json]\n"
+    "                         solve a camera from chessboard views (OpenCV YAML out)\n"
     "  eval --dataset DIR --detector NAME[,NAME...] [--score S] [--option K=V]... [--json]\n"
     "                         precision, recall, F1, AP@0.5, mAP@0.5:0.95, confusion matrix\n"
     "  mavlink decode|encode|messages [--in FILE] [--hex]\n"
@@ -204,6 +209,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     if (args[0] == "sim") return sim(args, out, err);
     if (args[0] == "detect") return DetectCommand::run(args, out, err);
     if (args[0] == "synth") return synth_command(args, out, err);
+    if (args[0] == "calibrate") return calibrate_command(args, out, err);
     if (args[0] == "eval") return eval_command(args, out, err);
     if (args[0] == "mavlink") return mavlink_command(args, std::cin, out, err);
     if (args[0] == "user") return user_command(args, std::cin, out, err);

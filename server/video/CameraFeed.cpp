@@ -92,10 +92,12 @@ std::string CameraFeed::status() const {
   return c.captured > 0 ? "playing" : "starting";
 }
 
-json CameraFeed::info_json() const {
+json CameraFeed::info_json(const CameraCalibration& calibration) const {
   json j = camera_config_json(cfg_);
   j["id"] = cfg_.id;
-  j["intrinsics"] = intrinsics_json(cfg_.intrinsics());
+  const CameraCalibration::Published model = calibration.published(cfg_);
+  j["intrinsics"] = intrinsics_json(model.intrinsics, model.source);
+  if (!model.error.empty()) j["calibration_error"] = model.error;
   j["status"] = status();
   std::string error = build_error_;
   if (pipeline_ && error.empty()) error = pipeline_->counters().last_error;

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "server/video/CameraCalibration.hpp"
 #include "vehicle/media/MjpegBranch.hpp"
 #include "vehicle/media/capture/CameraPipeline.hpp"
 
@@ -61,7 +62,8 @@ class CameraFeed {
   std::shared_ptr<Client> add_client(std::string peer, bool overlay);
   void client_closed(const std::shared_ptr<Client>& c);
 
-  [[nodiscard]] nlohmann::json info_json() const;
+  // The camera for GET /api/v1/cameras, its model from `calibration` (the file once calibrated).
+  [[nodiscard]] nlohmann::json info_json(const CameraCalibration& calibration) const;
   [[nodiscard]] nlohmann::json stats_json() const;
   [[nodiscard]] std::string status() const;  // playing, stalled, failed, starting
 

@@ -64,7 +64,17 @@ std::vector<CameraConfig> cameras_from_json(const json& j, const std::string& or
       } else if (key == "hfov_deg") {
         number(c.hfov_deg);
       } else if (key == "vfov_deg") {
-        number(c.vfov_deg);
+        throw std::runtime_error(field +
+                                 "no longer set: pixels are square, so the vertical field of view "
+                                 "follows from hfov_deg and the size; remove the key");
+      } else if (key == "distortion") {
+        if (!v.is_array() || v.size() != 5)
+          throw std::runtime_error(field + "must be 5 numbers [k1, k2, p1, p2, k3]");
+        for (std::size_t i = 0; i < 5; ++i) {
+          if (!v[i].is_number())
+            throw std::runtime_error(field + "must be 5 numbers [k1, k2, p1, p2, k3]");
+          c.distortion[i] = v[i].get<double>();
+        }
       } else {
         throw std::runtime_error(field + "unknown key (see scorpiond --help-config)");
       }
@@ -76,7 +86,7 @@ std::vector<CameraConfig> cameras_from_json(const json& j, const std::string& or
   return out;
 }
 
-json intrinsics_json(const vehicle::image::CameraIntrinsics& in) {
+json intrinsics_json(const vehicle::image::CameraIntrinsics& in, const std::string& source) {
   return {{"width", in.width},
           {"height", in.height},
           {"fx", in.fx},
@@ -84,7 +94,9 @@ json intrinsics_json(const vehicle::image::CameraIntrinsics& in) {
           {"cx", in.cx},
           {"cy", in.cy},
           {"hfov_deg", in.hfov_deg()},
-          {"vfov_deg", in.vfov_deg()}};
+          {"vfov_deg", in.vfov_deg()},
+          {"distortion", in.distortion},
+          {"source", source}};
 }
 
 json camera_config_json(const CameraConfig& c) {
@@ -93,7 +105,7 @@ json camera_config_json(const CameraConfig& c) {
             {"height", c.height},
             {"fps", c.fps},
             {"hfov_deg", c.hfov_deg},
-            {"vfov_deg", c.vfov_deg},
+            {"distortion", c.distortion},
             {"jpeg_quality", c.jpeg_quality}};
   if (!c.device.empty()) j["device"] = c.device;
   if (!c.uri.empty()) j["uri"] = c.uri;
@@ -110,8 +122,9 @@ std::string camera_keys_reference() {
          "        device (v4l2 /dev/videoN; libcamera camera name), uri (file path, rtsp://..., "
          "or the rtp UDP port)\n"
          "        v4l2_format (mjpeg or raw), pattern (test: videotestsrc pattern)\n"
-         "        width, height (even, 16-3840 x 16-2160), fps (1-120), hfov_deg, vfov_deg "
-         "(1-179), jpeg_quality (1-100)\n";
+         "        width, height (even, 16-3840 x 16-2160), fps (1-120), hfov_deg "
+         "(1-179, through the lens; pixels are square)\n"
+         "        distortion ([k1, k2, p1, p2, k3], each within +-10), jpeg_quality (1-100)\n";
 }
 
 }  // namespace scorpion::server::video

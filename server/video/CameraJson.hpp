@@ -14,7 +14,8 @@ namespace scorpion::server::video {
 std::vector<vehicle::media::capture::CameraConfig> cameras_from_json(const nlohmann::json& j,
                                                                      const std::string& origin);
 nlohmann::json camera_config_json(const vehicle::media::capture::CameraConfig& c);
-nlohmann::json intrinsics_json(const vehicle::image::CameraIntrinsics& in);
+nlohmann::json intrinsics_json(const vehicle::image::CameraIntrinsics& in,
+                               const std::string& source = "configured");
 // The keys of one camera, for --help-config.
 std::string camera_keys_reference();
 

@@ -46,8 +46,14 @@ std::string stream_camera(const std::string& path) {
 }  // namespace
 
 VideoService::VideoService(net::io_context& ioc, WsHub& hub, VehicleGateway& gateway,
-                           const vehicle::core::Clock& clock, vehicle::media::CameraSet& cameras)
-    : ioc_(ioc), hub_(hub), gateway_(gateway), clock_(clock), cameras_(cameras) {}
+                           const vehicle::core::Clock& clock, vehicle::media::CameraSet& cameras,
+                           std::string calibration_dir)
+    : ioc_(ioc),
+      hub_(hub),
+      calibration_(std::move(calibration_dir)),
+      gateway_(gateway),
+      clock_(clock),
+      cameras_(cameras) {}
 
 VideoService::~VideoService() {
   stop();
@@ -258,7 +264,7 @@ void VideoService::handle_rest(const Request& req, const std::string& path, Resp
   const std::string rest = path.substr(std::string("/api/v1/cameras").size());
   if (rest.empty()) {
     json list = json::array();
-    for (const auto& f : feeds_) list.push_back(f->info_json());
+    for (const auto& f : feeds_) list.push_back(f->info_json(calibration_));
     respond(json_response(req, http::status::ok, json{{"cameras", list}}.dump()));
     return;
   }
@@ -278,7 +284,7 @@ void VideoService::handle_rest(const Request& req, const std::string& path, Resp
     return;
   }
   respond(json_response(req, http::status::ok,
-                        (stats ? feed->stats_json() : feed->info_json()).dump()));
+                        (stats ? feed->stats_json() : feed->info_json(calibration_)).dump()));
 }
 
 }  // namespace scorpion::server::video

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "server/Net.hpp"
+#include "server/video/CameraCalibration.hpp"
 #include "server/video/CameraFeed.hpp"
 #include "vehicle/core/Clock.hpp"
 #include "vehicle/media/CameraSet.hpp"
@@ -31,8 +32,10 @@ class VideoService {
  public:
   using Respond = std::function<void(Response)>;
 
+  // calibration_dir: where the cameras' calibration files (<id>.yml) are (calibration.dir).
   VideoService(net::io_context& ioc, WsHub& hub, VehicleGateway& gateway,
-               const vehicle::core::Clock& clock, vehicle::media::CameraSet& cameras);
+               const vehicle::core::Clock& clock, vehicle::media::CameraSet& cameras,
+               std::string calibration_dir = {});
   ~VideoService();
 
   void start(const std::vector<vehicle::media::capture::CameraConfig>& cameras,
@@ -58,6 +61,7 @@ class VideoService {
 
   net::io_context& ioc_;
   WsHub& hub_;
+  CameraCalibration calibration_;
   VehicleGateway& gateway_;
   const vehicle::core::Clock& clock_;
   vehicle::media::CameraSet& cameras_;

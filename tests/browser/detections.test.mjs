@@ -22,7 +22,7 @@ test('detection list: counts, track ids, highlight on the overlay, perception se
   await writeFile(config, JSON.stringify({
     cameras: {
       front: { kind: 'test', pattern: 'ball', width: 640, height: 360, fps: 15 },
-      wide: { kind: 'test', pattern: 'smpte', width: 640, height: 360, fps: 15, hfov_deg: 102, vfov_deg: 67 },
+      wide: { kind: 'test', pattern: 'smpte', width: 640, height: 360, fps: 15, hfov_deg: 102 },
     },
     perception: { front: { preprocess: { clahe: true } } },
   }));

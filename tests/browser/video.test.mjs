@@ -67,7 +67,7 @@ test('video panel: MJPEG frames with rising seq, the overlay of the same frame, 
   await writeFile(config, JSON.stringify({
     cameras: {
       front: { kind: 'test', pattern: 'ball', width: 640, height: 360, fps: 15 },
-      wide: { kind: 'test', pattern: 'smpte', width: 640, height: 360, fps: 15, hfov_deg: 102, vfov_deg: 67 },
+      wide: { kind: 'test', pattern: 'smpte', width: 640, height: 360, fps: 15, hfov_deg: 102 },
     },
   }));
   await mkdir(ARTIFACTS, { recursive: true });

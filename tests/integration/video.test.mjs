@@ -5,7 +5,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFile, spawn } from 'node:child_process';
-import { writeFileSync, mkdtempSync } from 'node:fs';
+import { writeFileSync, mkdtempSync, mkdirSync } from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { Client, schemaValidators, startServer, sleep } from './lib/scorpiond.mjs';
@@ -14,11 +14,33 @@ import { openMjpeg } from './lib/mjpeg.mjs';
 let srv;
 const dir = mkdtempSync(path.join(os.tmpdir(), 'scorpion-video-'));
 const config = path.join(dir, 'cameras.json');
+// A calibration of front at twice the stream's size (published scaled to it) and one of wide
+// at another aspect ratio (not used, and said why), as `scorpion calibrate` writes them.
+const calibration = path.join(dir, 'calibration');
+mkdirSync(calibration);
+const yml = (w, h, fx, fy, cx, cy, d) => `%YAML:1.0
+---
+image_width: ${w}
+image_height: ${h}
+camera_matrix: !!opencv-matrix
+   rows: 3
+   cols: 3
+   dt: d
+   data: [ ${fx}, 0., ${cx}, 0., ${fy}, ${cy}, 0., 0., 1. ]
+distortion_coefficients: !!opencv-matrix
+   rows: 1
+   cols: 5
+   dt: d
+   data: [ ${d.join(', ')} ]
+`;
+writeFileSync(path.join(calibration, 'front.yml'), yml(1280, 720, 1010.0, 1012.0, 642.0, 358.0, [-0.07, 0.013, 0.0002, -0.0001, 0.0]));
+writeFileSync(path.join(calibration, 'wide.yml'), yml(640, 480, 300.0, 300.0, 320.0, 240.0, [-0.1, 0.0, 0.0, 0.0, 0.0]));
 writeFileSync(config, JSON.stringify({
+  calibration: { dir: calibration },
   cameras: {
     front: { kind: 'test', width: 640, height: 360, fps: 15 },
     // Noise compresses badly: large JPEGs, so a slow client really cannot keep up.
-    wide: { kind: 'test', pattern: 'snow', width: 640, height: 360, fps: 15, hfov_deg: 102, vfov_deg: 67 },
+    wide: { kind: 'test', pattern: 'snow', width: 640, height: 360, fps: 15, hfov_deg: 102 },
     usb: { kind: 'v4l2', device: '/dev/video-scorpion-test-missing' },
   },
 }));
@@ -55,7 +77,17 @@ test('GET /api/v1/cameras lists ids, sizes, rates, intrinsics; the missing camer
   assert.equal(byId.front.height, 360);
   assert.equal(byId.front.fps, 15);
   assert.ok(Math.abs(byId.wide.intrinsics.hfov_deg - 102) < 1e-6);
-  assert.ok(byId.front.intrinsics.fx > 400 && byId.front.intrinsics.fx < 600);
+  // front's calibration, scaled from 1280x720 to the stream's 640x360.
+  assert.equal(byId.front.intrinsics.source, 'calibrated');
+  assert.ok(Math.abs(byId.front.intrinsics.fx - 505) < 1e-9);
+  assert.ok(Math.abs(byId.front.intrinsics.fy - 506) < 1e-9);
+  assert.ok(Math.abs(byId.front.intrinsics.cx - 321) < 1e-9);
+  assert.deepEqual(byId.front.intrinsics.distortion, [-0.07, 0.013, 0.0002, -0.0001, 0.0]);
+  // wide's is 4:3 against a 16:9 stream: the configured model stays, with the reason.
+  assert.equal(byId.wide.intrinsics.source, 'configured');
+  assert.match(byId.wide.calibration_error, /aspect ratio/);
+  assert.equal(byId.wide.intrinsics.fx, byId.wide.intrinsics.fy);  // square pixels
+  assert.equal(byId.wide.intrinsics.distortion.length, 5);
   assert.equal(byId.front.streams.mjpeg, '/video/front.mjpg');
   assert.equal(byId.usb.status, 'failed');
   assert.match(byId.usb.error, /\/dev\/video-scorpion-test-missing/);

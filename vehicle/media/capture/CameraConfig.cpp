@@ -1,11 +1,15 @@
 #include "vehicle/media/capture/CameraConfig.hpp"
 
 #include <cctype>
+#include <cmath>
+#include <stdexcept>
+
+#include "vehicle/image/LensPresets.hpp"
 
 namespace scorpion::vehicle::media::capture {
 
 image::CameraIntrinsics CameraConfig::intrinsics() const {
-  return image::CameraIntrinsics::from_fov(width, height, hfov_deg, vfov_deg);
+  return image::CameraIntrinsics::from_fov(width, height, hfov_deg, distortion);
 }
 
 std::vector<std::string> CameraConfig::problems() const {
@@ -23,7 +27,19 @@ std::vector<std::string> CameraConfig::problems() const {
     p.push_back(at + "height must be an even number from 16 to 2160");
   if (fps < 1 || fps > 120) p.push_back(at + "fps must be from 1 to 120");
   if (!(hfov_deg > 1 && hfov_deg < 179)) p.push_back(at + "hfov_deg must be from 1 to 179");
-  if (!(vfov_deg > 1 && vfov_deg < 179)) p.push_back(at + "vfov_deg must be from 1 to 179");
+  for (const double c : distortion) {
+    if (!std::isfinite(c) || std::abs(c) > 10) {
+      p.push_back(at + "distortion must be 5 numbers [k1, k2, p1, p2, k3], each within +-10");
+      break;
+    }
+  }
+  if (p.empty()) {
+    try {
+      (void)intrinsics();
+    } catch (const std::invalid_argument& e) {
+      p.push_back(at + "hfov_deg with distortion: " + e.what());
+    }
+  }
   if (jpeg_quality < 1 || jpeg_quality > 100) p.push_back(at + "jpeg_quality must be 1-100");
   switch (kind) {
     case CameraKind::kV4l2:
@@ -57,11 +73,11 @@ std::vector<CameraConfig> default_cameras() {
   CameraConfig front;
   front.id = "front";
   front.hfov_deg = 66;
-  front.vfov_deg = 41;
+  front.distortion = image::LensPresets::pi_camera3_flat_port();
   CameraConfig wide = front;
   wide.id = "wide";
   wide.hfov_deg = 102;
-  wide.vfov_deg = 67;
+  wide.distortion = image::LensPresets::pi_camera3_wide_flat_port();
   return {front, wide};
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -22,8 +23,11 @@ struct CameraConfig {
   int width = 640;
   int height = 360;
   int fps = 15;
-  double hfov_deg = 66;  // published intrinsics: full horizontal and vertical fields of view
-  double vfov_deg = 41;
+  // Published intrinsics: the full horizontal field of view through the lens (pixels are
+  // square, so the vertical one follows from the size) and the lens's distortion (k1, k2, p1,
+  // p2, k3); a calibration file in the data folder replaces both.
+  double hfov_deg = 66;
+  std::array<double, 5> distortion{};
   int jpeg_quality = 80;  // 1-100
 
   [[nodiscard]] image::CameraIntrinsics intrinsics() const;

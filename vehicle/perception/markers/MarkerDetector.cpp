@@ -177,12 +177,17 @@ std::error_code MarkerDetector::detect(const image::Frame& frame,
   if (frame.bgr.empty() || frame.bgr.type() != CV_8UC3) {
     return std::make_error_code(std::errc::invalid_argument);
   }
-  const int factor = (frame.bgr.cols + config_.max_work_width - 1) / config_.max_work_width;
+  // The shape checks assume a pinhole (a square's sides straight): a frame through a lens
+  // that distorts is undistorted first and the results mapped back onto it.
+  const bool lens = undistorter_.prepare(frame.intrinsics, frame.bgr.size());
+  if (lens) undistorter_.undistort(frame.bgr, straight_);
+  const cv::Mat& source = lens ? straight_ : frame.bgr;
+  const int factor = (source.cols + config_.max_work_width - 1) / config_.max_work_width;
   if (factor > 1) {
-    cv::resize(frame.bgr, work_, {frame.bgr.cols / factor, frame.bgr.rows / factor}, 0, 0,
+    cv::resize(source, work_, {frame.bgr.cols / factor, frame.bgr.rows / factor}, 0, 0,
                cv::INTER_AREA);
   } else {
-    work_ = frame.bgr;
+    work_ = source;
   }
   segment(work_);
   find_candidates();
@@ -201,6 +206,29 @@ std::error_code MarkerDetector::detect(const image::Frame& frame,
     // Pixel centres: +0.5 at the working scale, back to the frame's.
     d.keypoints = {{(c.fit.centre.x + 0.5f) * sx - 0.5f, (c.fit.centre.y + 0.5f) * sy - 0.5f},
                    {(c.fit.tip.x + 0.5f) * sx - 0.5f, (c.fit.tip.y + 0.5f) * sy - 0.5f}};
+    if (lens) {
+      for (auto& kp : d.keypoints) {
+        const cv::Point2f p = undistorter_.to_distorted({kp[0], kp[1]});
+        kp = {p.x, p.y};
+      }
+      // The box mapped back: its outline, sampled (through the lens its sides bow).
+      const auto b = d.bbox_px;
+      float x0 = 1e9f, y0 = 1e9f, x1 = -1e9f, y1 = -1e9f;
+      for (int i = 0; i <= 8; ++i) {
+        const float f = static_cast<float>(i) / 8;
+        for (const cv::Point2f q : {cv::Point2f(b[0] + f * (b[2] - b[0]), b[1]),
+                                    cv::Point2f(b[0] + f * (b[2] - b[0]), b[3]),
+                                    cv::Point2f(b[0], b[1] + f * (b[3] - b[1])),
+                                    cv::Point2f(b[2], b[1] + f * (b[3] - b[1]))}) {
+          const cv::Point2f p = undistorter_.to_distorted(q);
+          x0 = std::min(x0, p.x);
+          y0 = std::min(y0, p.y);
+          x1 = std::max(x1, p.x);
+          y1 = std::max(y1, p.y);
+        }
+      }
+      d.bbox_px = {x0, y0, x1, y1};
+    }
     out.push_back(std::move(d));
   }
   return {};

@@ -5,6 +5,7 @@
 
 #include <opencv2/core/mat.hpp>
 
+#include "vehicle/image/Undistorter.hpp"
 #include "vehicle/perception/Detector.hpp"
 #include "vehicle/perception/markers/ColourRange.hpp"
 #include "vehicle/perception/markers/ShapeFit.hpp"
@@ -70,7 +71,8 @@ class MarkerDetector : public Detector {
   double chroma_contrast(const std::vector<cv::Point>& contour, const cv::Rect& box);
 
   Config config_;
-  cv::Mat work_, small_, background_, balanced_, hsv_, scratch_;
+  cv::Mat work_, small_, background_, balanced_, hsv_, scratch_, straight_;
+  image::Undistorter undistorter_;
   std::vector<cv::Mat> masks_;
   cv::Mat kernel_, inside_, around_, union_;
   std::vector<std::vector<cv::Point>> contours_;

@@ -1,5 +1,6 @@
 #include "vehicle/sim/dataset/TruthProjector.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace scorpion::vehicle::sim::dataset {
@@ -7,8 +8,8 @@ namespace scorpion::vehicle::sim::dataset {
 bool TruthProjector::project(double north, double east, double down, Point& out) const {
   const Eigen::Vector3d q = pose_.to_camera({north, east, down});
   if (q.z() < 0.05) return false;
-  out = {static_cast<float>(k_.fx * q.x() / q.z() + k_.cx),
-         static_cast<float>(k_.fy * q.y() / q.z() + k_.cy)};
+  const Eigen::Vector2d px = *k_.project(q);
+  out = {static_cast<float>(px.x()), static_cast<float>(px.y())};
   return true;
 }
 
@@ -19,12 +20,22 @@ std::vector<std::vector<TruthProjector::Point>> TruthProjector::cracks(
   std::vector<std::vector<Point>> out;
   for (const auto& crack : p.cracks) {
     std::vector<Point> line;
-    for (const auto& m : crack.points_m) {
+    auto add = [&](const Eigen::Vector2d& m) {
       Point px{};
       if (project(p.centre_ne.x() + c * m.x() - s * m.y(), p.centre_ne.y() + s * m.x() + c * m.y(),
                   top, px)) {
         line.push_back(px);
       }
+    };
+    // Through the lens a straight piece of crack bows: every 2 cm keeps the projected
+    // polyline on the drawn crack to well under a pixel.
+    for (std::size_t i = 0; i < crack.points_m.size(); ++i) {
+      if (i > 0) {
+        const Eigen::Vector2d a = crack.points_m[i - 1], b = crack.points_m[i];
+        const int pieces = std::max(1, static_cast<int>(std::ceil((b - a).norm() / 0.02)));
+        for (int j = 1; j < pieces; ++j) add(a + (b - a) * (static_cast<double>(j) / pieces));
+      }
+      add(crack.points_m[i]);
     }
     out.push_back(std::move(line));
   }

@@ -11,7 +11,7 @@ namespace scorpion::vehicle::sim::dataset {
 
 // The geometry the renderer's per-frame truth does not carry, projected into the image from
 // the scene and the camera's pose: the crack polylines of a panel and a marker's keypoints.
-// Pure: a pinhole projection of points on the seabed (or the panel's top).
+// Pure: a projection through the camera's lens of points on the seabed (or the panel's top).
 class TruthProjector {
  public:
   using Point = std::array<float, 2>;  // x, y px

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "vehicle/image/LensPresets.hpp"
+
 namespace scorpion::vehicle::sim::render {
 namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
@@ -33,6 +35,16 @@ std::optional<CameraPose> CameraMount::camera_pose(const sim::TruthPose& vehicle
   return pose;
 }
 
+sim::TruthPose CameraMount::vehicle_pose(const CameraPose& camera) const {
+  const Eigen::Matrix3d r_world_body = camera.r_world_cam * r_body_cam().transpose();
+  const Eigen::Vector3d body = camera.position_ned - r_world_body * offset_body_m;
+  const Eigen::Quaterniond q(r_world_body);
+  sim::TruthPose pose;
+  pose.position_ned = {body.x(), body.y(), body.z()};
+  pose.attitude_wxyz = {q.w(), q.x(), q.y(), q.z()};
+  return pose;
+}
+
 CameraMount CameraMount::front() {
   return {"front", Eigen::Vector3d(0.25, 0.0, -0.05), 30 * kDeg};
 }
@@ -42,11 +54,13 @@ CameraMount CameraMount::wide() {
 }
 
 image::CameraIntrinsics front_camera_intrinsics(int width, int height) {
-  return image::CameraIntrinsics::from_fov(width, height, 66, 41);
+  return image::CameraIntrinsics::from_fov(width, height, 66,
+                                           image::LensPresets::pi_camera3_flat_port());
 }
 
 image::CameraIntrinsics wide_camera_intrinsics(int width, int height) {
-  return image::CameraIntrinsics::from_fov(width, height, 102, 67);
+  return image::CameraIntrinsics::from_fov(width, height, 102,
+                                           image::LensPresets::pi_camera3_wide_flat_port());
 }
 
 }  // namespace scorpion::vehicle::sim::render

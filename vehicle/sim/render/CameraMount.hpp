@@ -33,19 +33,23 @@ struct CameraMount {
   // The camera's pose for a vehicle pose; nothing when the pose is not finite or its
   // quaternion is not close to unit length (a corrupt sample must not render garbage).
   [[nodiscard]] std::optional<CameraPose> camera_pose(const sim::TruthPose& vehicle) const;
+  // The vehicle pose that puts this camera at `camera` (the inverse of camera_pose): for
+  // views set up from the camera's side (calibration sets, measurement tests).
+  [[nodiscard]] sim::TruthPose vehicle_pose(const CameraPose& camera) const;
 
-  // The main camera (Pi Camera 3, about 66 x 41 deg): in the front of the electronics tube,
-  // 0.25 m ahead of and 0.05 m above the centre of origin, tilted 30 deg down so that from
-  // 2.5 m above the seabed the view spans the bottom from about 2.3 m to 15 m ahead, the
+  // The main camera (Pi Camera 3, 66 deg across, about 40 deg high): in the front of the
+  // electronics tube, 0.25 m ahead of and 0.05 m above the centre of origin, tilted 30 deg down so
+  // that from 2.5 m above the seabed the view spans the bottom from about 2.3 m to 15 m ahead, the
   // centre of the image 4.7 m ahead: the pilot sees where the vehicle is going and the ground.
   static CameraMount front();
-  // The wide camera (Pi Camera 3 Wide, about 102 x 67 deg): low on the bow, 0.28 m ahead and
-  // 0.10 m below the centre of origin, tilted 45 deg down to look over the manipulators'
+  // The wide camera (Pi Camera 3 Wide, 102 deg across, about 63 deg high): low on the bow, 0.28 m
+  // ahead and 0.10 m below the centre of origin, tilted 45 deg down to look over the manipulators'
   // workspace: from 2.4 m up it sees the bottom from 0.8 m ahead (under the grippers) outwards.
   static CameraMount wide();
 };
 
-// The published intrinsics of the two cameras at a resolution (fields of view fixed).
+// The true intrinsics of the two cameras at a resolution: square pixels, the horizontal field
+// of view through the lens fixed (66 and 102 deg), the lenses of image::LensPresets.
 image::CameraIntrinsics front_camera_intrinsics(int width = 640, int height = 360);
 image::CameraIntrinsics wide_camera_intrinsics(int width = 640, int height = 360);
 

@@ -130,4 +130,44 @@ DecalTexture DecalTexture::from_panel(const CrackedPanel& p, std::uint64_t seed)
   return d;
 }
 
+DecalTexture DecalTexture::from_chessboard(const Chessboard& b) {
+  DecalTexture d(b.length_m(), b.width_m());
+  cv::Mat mask = cv::Mat::zeros(d.rows_, d.cols_, CV_8U);
+  const double l = b.length_m() / 2, w = b.width_m() / 2;
+  fill_rect(mask, -l, -w, l, w, cv::Scalar(255));
+  // Each texel's share of black, exact (the printed squares' edges are where the truth says,
+  // to the precision of a float): the checker is separable, so the share is that of the
+  // texel's x extent in even columns times its y extent in even rows, plus odd times odd.
+  const double x0 = -b.squares_x * b.square_m / 2, y0 = -b.squares_y * b.square_m / 2;
+  // Of [a, c] (metres from the squares' origin), the part in even-numbered squares, and the
+  // part outside the squares (the white margin) as neither.
+  auto even_share = [&](double a, double c, int squares, double& even, double& odd) {
+    even = odd = 0;
+    const double lo = std::max(a, 0.0), hi = std::min(c, squares * b.square_m);
+    for (int i = static_cast<int>(std::floor(lo / b.square_m)); i * b.square_m < hi; ++i) {
+      const double part = std::min(hi, (i + 1) * b.square_m) - std::max(lo, i * b.square_m);
+      if (part > 0) (i % 2 == 0 ? even : odd) += part;
+    }
+    even /= (c - a);
+    odd /= (c - a);
+  };
+  cv::Mat colour(d.rows_, d.cols_, CV_32FC3);
+  for (int r = 0; r < d.rows_; ++r) {
+    for (int c = 0; c < d.cols_; ++c) {
+      const double xc = (c + 0.5 - d.cols_ * 0.5) * kTexelM - x0;
+      const double yc = (r + 0.5 - d.rows_ * 0.5) * kTexelM - y0;
+      double ex = 0, ox = 0, ey = 0, oy = 0;
+      even_share(xc - kTexelM / 2, xc + kTexelM / 2, b.squares_x, ex, ox);
+      even_share(yc - kTexelM / 2, yc + kTexelM / 2, b.squares_y, ey, oy);
+      const auto a = static_cast<float>(ex * ey + ox * oy);
+      cv::Vec3f& px = colour.at<cv::Vec3f>(r, c);
+      for (int k = 0; k < 3; ++k) {
+        px[k] = static_cast<float>(b.black[k]) * a + static_cast<float>(b.white[k]) * (1 - a);
+      }
+    }
+  }
+  pack(mask, colour, d.texels_);
+  return d;
+}
+
 }  // namespace scorpion::vehicle::sim::render

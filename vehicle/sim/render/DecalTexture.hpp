@@ -18,6 +18,7 @@ class DecalTexture {
 
   static DecalTexture from_marker(const Marker& marker);
   static DecalTexture from_panel(const CrackedPanel& panel, std::uint64_t seed);
+  static DecalTexture from_chessboard(const Chessboard& board);
 
   [[nodiscard]] double length_m() const { return length_m_; }
   [[nodiscard]] double width_m() const { return width_m_; }

@@ -15,9 +15,10 @@ namespace scorpion::vehicle::sim::render {
 struct FrameTarget {
   const image::CameraIntrinsics* k = nullptr;
   CameraPose pose;
-  // Unnormalised world direction of pixel (u, v): pixel_to_world * (u, v, 1). Its length is
-  // ray_norm[i], the same in every pose, so range = ray parameter * ray_norm.
-  Eigen::Matrix3d pixel_to_world = Eigen::Matrix3d::Identity();
+  // The ideal (lens undone) normalised coordinates x/z, y/z of pixel i's ray, 2 floats per
+  // pixel, and the length of (x, y, 1), the same in every pose, so range = ray parameter *
+  // ray_norm.
+  const float* ray_xy = nullptr;
   const float* ray_norm = nullptr;
   float* colour = nullptr;  // 3 floats per pixel
   float* depth = nullptr;   // range to the nearest opaque surface, m
@@ -25,6 +26,13 @@ struct FrameTarget {
   const RangeTable* ranges = nullptr;
   double exposure = 1;
   float veil[3] = {0, 0, 0};  // veiling light at the camera's depth x exposure
+
+  // Unnormalised world direction of pixel i through the lens; its length is ray_norm[i].
+  [[nodiscard]] Eigen::Vector3d direction(int i) const {
+    const auto j = static_cast<std::size_t>(i) * 2;
+    return pose.r_world_cam *
+           Eigen::Vector3d(static_cast<double>(ray_xy[j]), static_cast<double>(ray_xy[j + 1]), 1);
+  }
 
   // How bright the water looks along a ray with vertical component `up` (-1 down .. 1 up):
   // the daylight comes from above, so the water below is darker.

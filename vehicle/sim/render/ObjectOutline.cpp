@@ -43,6 +43,8 @@ void ObjectOutline::append(const SceneObject& object, const OrientedBox& b, doub
     } else {
       grid_flat(b, 0, out);
     }
+  } else if (std::holds_alternative<Chessboard>(object)) {
+    grid_flat(b, 0, out);
   } else if (std::holds_alternative<CrackedPanel>(object)) {
     grid_flat(b, -b.half.z(), out);  // the top face (local z is down)
     grid_flat(b, b.half.z(), out);   // and its footprint on the seabed

@@ -79,12 +79,10 @@ void ObjectPainter::decal(FrameTarget& f, const DecalTexture& tex, const Eigen::
   const Rgb3 e = f.water->ambient(plane_depth_m);
   const int w = f.k->width;
   for (int v = s.v0; v <= s.v1; ++v) {
-    const Eigen::Vector3d base = f.pixel_to_world * Eigen::Vector3d(0, v, 1);
-    const Eigen::Vector3d step = f.pixel_to_world.col(0);
     for (int u = s.u0; u <= s.u1; ++u) {
-      const Eigen::Vector3d d = base + u * step;
-      if (d.z() <= 1e-9) continue;
       const int i = v * w + u;
+      const Eigen::Vector3d d = f.direction(i);
+      if (d.z() <= 1e-9) continue;
       const double t = h / d.z();
       const double range = t * static_cast<double>(f.ray_norm[i]);
       if (range > static_cast<double>(f.depth[i]) + 1e-3) continue;
@@ -109,17 +107,16 @@ void ObjectPainter::solid(FrameTarget& f, const OrientedBox& frame,
   const PixelSpan s = span_of(f, rect);
   const Eigen::Matrix3d to_local = frame.axes.transpose();
   const Eigen::Vector3d o = to_local * (f.pose.position_ned - frame.centre);
-  const Eigen::Matrix3d m = to_local * f.pixel_to_world;
   const Eigen::Vector3d up_local = to_local * Eigen::Vector3d(0, 0, -1);
   const float albedo[3] = {static_cast<float>(look.albedo[0]), static_cast<float>(look.albedo[1]),
                            static_cast<float>(look.albedo[2])};
   const int w = f.k->width;
   for (int v = s.v0; v <= s.v1; ++v) {
-    const Eigen::Vector3d base = m * Eigen::Vector3d(0, v, 1);
     for (int u = s.u0; u <= s.u1; ++u) {
       const int i = v * w + u;
       const auto nrm = static_cast<double>(f.ray_norm[i]);
-      const Eigen::Vector3d d = (base + u * m.col(0)) / nrm;
+      const Eigen::Vector3d world = f.direction(i);
+      const Eigen::Vector3d d = to_local * world / nrm;
       double t = 0, rho = 0;
       Eigen::Vector3d n = Eigen::Vector3d::Zero();
       bool cap = false;
@@ -135,7 +132,7 @@ void ObjectPainter::solid(FrameTarget& f, const OrientedBox& frame,
       f.lit(albedo, depth_m, shade, j);
       const Rgb3 e = f.water->ambient(depth_m);
       for (int ch = 0; ch < 3; ++ch) j[ch] += static_cast<float>(spec * e[ch] * f.exposure);
-      const double up = -(f.pixel_to_world * Eigen::Vector3d(u, v, 1)).z() / nrm;
+      const double up = -world.z() / nrm;
       f.paint(i, j, look.opacity, t, FrameTarget::veil_factor(up));
       f.depth[i] = static_cast<float>(t);
     }
@@ -155,11 +152,10 @@ void ObjectPainter::jellyfish(FrameTarget& f, const Jellyfish& jf, const Jellyfi
   const Albedo gonad{0.80, 0.45, 0.85};
   const double t_anim = std::isfinite(t_s) ? t_s : 0.0;
   for (int v = span.v0; v <= span.v1; ++v) {
-    const Eigen::Vector3d base = f.pixel_to_world * Eigen::Vector3d(0, v, 1);
     for (int u = span.u0; u <= span.u1; ++u) {
       const int i = v * w + u;
       const auto nrm = static_cast<double>(f.ray_norm[i]);
-      const Eigen::Vector3d d = (base + u * f.pixel_to_world.col(0)) / nrm;
+      const Eigen::Vector3d d = f.direction(i) / nrm;
       std::array<Layer, 8> layers{};
       int count = 0;
       // The bell: the upper half (z <= 0, NED) of an ellipsoid with semi-axes r, r, h.

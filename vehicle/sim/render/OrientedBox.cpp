@@ -23,7 +23,8 @@ std::optional<ScreenRect> OrientedBox::project(const image::CameraIntrinsics& k,
                -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
   bool any = false;
   auto add = [&](const Eigen::Vector3d& p) {
-    const double x = k.fx * p.x() / p.z() + k.cx, y = k.fy * p.y() / p.z() + k.cy;
+    const Eigen::Vector2d px = *k.project(p);
+    const double x = px.x(), y = px.y();
     r.x0 = std::min(r.x0, x);
     r.y0 = std::min(r.y0, y);
     r.x1 = std::max(r.x1, x);
@@ -34,7 +35,9 @@ std::optional<ScreenRect> OrientedBox::project(const image::CameraIntrinsics& k,
     if (c.z() >= near_m) add(c);
   }
   // The 12 edges join corners that differ in one bit; where one crosses the near plane, its
-  // crossing point bounds the projection too.
+  // crossing point bounds the projection too. Through a lens a straight edge bows, so its
+  // inner points can bound the image as well.
+  const bool lens = k.distorted();
   for (int i = 0; i < 8; ++i) {
     for (const int bit : {1, 2, 4}) {
       const int j = i | bit;
@@ -45,9 +48,22 @@ std::optional<ScreenRect> OrientedBox::project(const image::CameraIntrinsics& k,
         const double t = (near_m - a.z()) / (b.z() - a.z());
         add(a + t * (b - a));
       }
+      if (lens) {
+        for (int step = 1; step < 8; ++step) {
+          const Eigen::Vector3d p = a + (b - a) * (step / 8.0);
+          if (p.z() >= near_m) add(p);
+        }
+      }
     }
   }
   if (!any) return std::nullopt;
+  if (lens) {
+    // Between the samples an edge bows a little further: half a pixel is plenty.
+    r.x0 -= 0.5;
+    r.y0 -= 0.5;
+    r.x1 += 0.5;
+    r.y1 += 0.5;
+  }
   return r;
 }
 
@@ -61,7 +77,8 @@ double OrientedBox::visible_fraction(const image::CameraIntrinsics& k,
         const Eigen::Vector3d s((i - 2) / 2.0, (j - 2) / 2.0, (m - 2) / 2.0);
         const Eigen::Vector3d p = cam.to_camera(centre + axes * half.cwiseProduct(s));
         if (p.z() < 0.02) continue;
-        const double x = k.fx * p.x() / p.z() + k.cx, y = k.fy * p.y() / p.z() + k.cy;
+        const Eigen::Vector2d px = *k.project(p);
+        const double x = px.x(), y = px.y();
         if (x >= 0 && y >= 0 && x < k.width && y < k.height) ++inside;
       }
     }

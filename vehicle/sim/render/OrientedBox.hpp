@@ -24,7 +24,8 @@ struct OrientedBox {
   Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();
   Eigen::Vector3d half = Eigen::Vector3d::Zero();
 
-  // The smallest image rectangle holding the box's projection, unclipped by the image border.
+  // The smallest image rectangle holding the box's projection through the camera's lens,
+  // unclipped by the image border.
   // The box is first cut by the plane `near_m` in front of the camera (edges crossing it are
   // split), so a box around the camera still has an honest rectangle; nothing when all of it
   // is behind that plane.

@@ -25,6 +25,8 @@ PreparedScene::PreparedScene(Scene scene, std::shared_ptr<const SeabedTexture> s
     } else if (const auto* p = std::get_if<CrackedPanel>(&object)) {
       decals_.emplace_back(
           DecalTexture::from_panel(*p, scene_.seabed_seed * 1000 + static_cast<unsigned>(p->id)));
+    } else if (const auto* c = std::get_if<Chessboard>(&object)) {
+      decals_.emplace_back(DecalTexture::from_chessboard(*c));
     } else {
       decals_.emplace_back(std::nullopt);
     }

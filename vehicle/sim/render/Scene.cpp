@@ -154,6 +154,13 @@ void Scene::validate() const {
               b->id, "length_m must be 0.05..2 m and diameter_m 0.01..length_m");
       require(b->opacity > 0 && b->opacity <= 1, b->id, "opacity must be within (0, 1]");
       require_albedo(b->colour, b->id, "colour");
+    } else if (const auto* c = std::get_if<Chessboard>(&object)) {
+      require(c->squares_x >= 3 && c->squares_x <= 40 && c->squares_y >= 3 && c->squares_y <= 40,
+              c->id, "squares_x and squares_y must be 3..40");
+      require(c->square_m >= 0.005 && c->square_m <= 0.5, c->id, "square_m must be 0.005..0.5 m");
+      require(c->margin_m >= 0 && c->margin_m <= 0.5, c->id, "margin_m must be 0..0.5 m");
+      require_albedo(c->black, c->id, "black");
+      require_albedo(c->white, c->id, "white");
     } else if (const auto* j = std::get_if<Jellyfish>(&object)) {
       require(j->bell_diameter_m > 0.02 && j->bell_diameter_m < 2, j->id,
               "bell_diameter_m must be 0.02..2 m");

@@ -91,7 +91,27 @@ struct Jellyfish {
   Albedo colour{0.85, 0.78, 0.82};
 };
 
-using SceneObject = std::variant<Marker, CrackedPanel, Pipe, Bottle, Jellyfish>;
+// A printed calibration chessboard lying flat on the seabed: squares_x by squares_y squares of
+// square_m (inner corners: one fewer each way), black and white, on a white margin. Local x
+// runs along squares_x; the square at local (-x, -y) is black. Its inner corners are the
+// truth a calibration is judged against.
+struct Chessboard {
+  int id = 0;
+  std::string cls = "chessboard";
+  Eigen::Vector2d centre_ne = Eigen::Vector2d::Zero();
+  double yaw_rad = 0;
+  int squares_x = 10;
+  int squares_y = 7;
+  double square_m = 0.025;
+  double margin_m = 0.02;
+  Albedo black{0.04, 0.04, 0.04};
+  Albedo white{0.85, 0.85, 0.85};
+
+  [[nodiscard]] double length_m() const { return squares_x * square_m + 2 * margin_m; }
+  [[nodiscard]] double width_m() const { return squares_y * square_m + 2 * margin_m; }
+};
+
+using SceneObject = std::variant<Marker, CrackedPanel, Pipe, Bottle, Jellyfish, Chessboard>;
 
 // What the synthetic cameras see: a flat, textured seabed, the water, the objects. Plain data:
 // the renderer takes whatever scene it is given.

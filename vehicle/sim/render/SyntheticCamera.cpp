@@ -24,12 +24,6 @@ constexpr double kSnellWindowCos = 0.661;
 // range they are lost in the water (a pilot could not point at them either).
 constexpr double kListedTransmission = 0.05;
 
-Eigen::Matrix3d inverse_k(const image::CameraIntrinsics& k) {
-  Eigen::Matrix3d m;
-  m << 1 / k.fx, 0, -k.cx / k.fx, 0, 1 / k.fy, -k.cy / k.fy, 0, 0, 1;
-  return m;
-}
-
 Eigen::Matrix3d yaw_axes(double yaw) {
   Eigen::Matrix3d a;
   a << std::cos(yaw), -std::sin(yaw), 0, std::sin(yaw), std::cos(yaw), 0, 0, 0, 1;
@@ -47,15 +41,26 @@ SyntheticCamera::SyntheticCamera(std::shared_ptr<const PreparedScene> scene,
                                 "lengths (use image::CameraIntrinsics::from_fov)");
   }
   const auto n = static_cast<std::size_t>(k_.width) * k_.height;
+  ray_xy_.resize(n * 2);
   ray_norm_.resize(n);
+  pixel_scale_.resize(n);
   vignette_.resize(n);
   colour_.resize(n * 3);
   depth_.resize(n);
+  // Every pixel's ray through the lens, once: the renderer casts these, so the image is the
+  // distorted one a real camera gives, with no resampling.
   for (int v = 0; v < k_.height; ++v) {
     for (int u = 0; u < k_.width; ++u) {
-      const double x = (u - k_.cx) / k_.fx, y = (v - k_.cy) / k_.fy;
-      const double norm = std::sqrt(x * x + y * y + 1);
+      const Eigen::Vector2d p = k_.undistort({(u - k_.cx) / k_.fx, (v - k_.cy) / k_.fy});
       const auto i = static_cast<std::size_t>(v) * k_.width + u;
+      ray_xy_[i * 2] = static_cast<float>(p.x());
+      ray_xy_[i * 2 + 1] = static_cast<float>(p.y());
+      // How much wider than a pinhole pixel this pixel's footprint is (the barrel spreads the
+      // edges): the ideal step to the next pixel across, in pinhole pixels.
+      const Eigen::Vector2d q = k_.undistort({(u + 1 - k_.cx) / k_.fx, (v + 1 - k_.cy) / k_.fy});
+      pixel_scale_[i] = static_cast<float>(
+          std::max(std::abs(q.x() - p.x()) * k_.fx, std::abs(q.y() - p.y()) * k_.fy));
+      const double norm = std::sqrt(p.x() * p.x() + p.y() * p.y() + 1);
       ray_norm_[i] = static_cast<float>(norm);
       // Natural falloff of a small lens behind a flat port, softened: cos^4 at a third.
       const double c = 1 / norm;
@@ -72,6 +77,7 @@ SyntheticCamera::SyntheticCamera(std::shared_ptr<const PreparedScene> scene,
   instances_.reserve(scene_->scene().objects.size());
   points_.reserve(scene_->scene().objects.size() * 160);
   frame_.k = &k_;
+  frame_.ray_xy = ray_xy_.data();
   frame_.ray_norm = ray_norm_.data();
   frame_.colour = colour_.data();
   frame_.depth = depth_.data();
@@ -109,7 +115,6 @@ void SyntheticCamera::render(const sim::TruthPose& vehicle, double t_s, cv::Mat&
   }
   const double cam_depth = std::max(0.0, pose->position_ned.z());
   frame_.pose = *pose;
-  frame_.pixel_to_world = pose->r_world_cam * inverse_k(k_);
   // Auto exposure: the water around the camera keeps about the same brightness at any depth.
   frame_.exposure = 0.9 / scene_->water().ambient(cam_depth)[1];
   const Rgb3 veil = scene_->water().veiling_light(cam_depth);
@@ -144,11 +149,12 @@ void SyntheticCamera::set_white_balance() {
 void SyntheticCamera::render_water_only(const CameraPose& pose, double depth_m) {
   const double exposure = 0.9 / scene_->water().ambient(depth_m)[1];
   const Rgb3 veil = scene_->water().veiling_light(depth_m);
-  const Eigen::Matrix3d p2w = pose.r_world_cam * inverse_k(k_);
+  frame_.pose = pose;
   for (int v = 0; v < k_.height; ++v) {
     for (int u = 0; u < k_.width; ++u) {
       const auto i = static_cast<std::size_t>(v) * k_.width + u;
-      const double up = -(p2w * Eigen::Vector3d(u, v, 1)).z() / static_cast<double>(ray_norm_[i]);
+      const double up =
+          -frame_.direction(static_cast<int>(i)).z() / static_cast<double>(ray_norm_[i]);
       const double f = FrameTarget::veil_factor(up);
       for (int c = 0; c < 3; ++c) colour_[i * 3 + c] = static_cast<float>(veil[c] * exposure * f);
       depth_[i] = kInf;
@@ -168,14 +174,12 @@ void SyntheticCamera::render_seabed_and_water() {
   float light[3];
   for (int ch = 0; ch < 3; ++ch) light[ch] = static_cast<float>(e[ch] * frame_.exposure);
   const float sky = static_cast<float>(kSkyRadiance * scene.water.surface_light * frame_.exposure);
-  const Eigen::Vector3d step = frame_.pixel_to_world.col(0);
   const double inv_fx = 1.0 / k_.fx;
   const int w = k_.width;
   for (int v = 0; v < k_.height; ++v) {
-    const Eigen::Vector3d base = frame_.pixel_to_world * Eigen::Vector3d(0, v, 1);
     for (int u = 0; u < w; ++u) {
-      const Eigen::Vector3d d = base + u * step;
       const int i = v * w + u;
+      const Eigen::Vector3d d = frame_.direction(i);
       const auto nrm = static_cast<double>(ray_norm_[static_cast<std::size_t>(i)]);
       const double inv_nrm = 1.0 / nrm;
       const float veil_scale = FrameTarget::veil_factor(-d.z() * inv_nrm);
@@ -187,7 +191,8 @@ void SyntheticCamera::render_seabed_and_water() {
         if (range < max_range) {
           float albedo[3];
           // Seabed distance between neighbouring pixels: range over fx, stretched by the slant.
-          const double footprint = t * nrm * nrm * inv_dz * inv_fx;
+          const double footprint = t * nrm * nrm * inv_dz * inv_fx *
+                                   static_cast<double>(pixel_scale_[static_cast<std::size_t>(i)]);
           tex.sample(c.x() + t * d.x(), c.y() + t * d.y(), footprint, albedo);
           const int r = ranges.index(range);
           const float* tr = ranges.transmission(r);
@@ -238,6 +243,10 @@ void SyntheticCamera::place_objects(double t_s) {
       b.centre = {m->centre_ne.x(), m->centre_ne.y(), seabed - 0.002};
       b.axes = yaw_axes(m->yaw_rad);
       b.half = {m->size_m / 2, m->size_m / 2, 0.001};
+    } else if (const auto* c = std::get_if<Chessboard>(&object)) {
+      b.centre = {c->centre_ne.x(), c->centre_ne.y(), seabed - 0.002};
+      b.axes = yaw_axes(c->yaw_rad);
+      b.half = {c->length_m() / 2, c->width_m() / 2, 0.001};
     } else if (const auto* p = std::get_if<CrackedPanel>(&object)) {
       b.centre = {p->centre_ne.x(), p->centre_ne.y(), seabed - p->thickness_m / 2};
       b.axes = yaw_axes(p->yaw_rad);
@@ -285,7 +294,8 @@ void SyntheticCamera::place_objects(double t_s) {
         all_in_front = false;
         break;
       }
-      const double x = k_.fx * q.x() / q.z() + k_.cx, y = k_.fy * q.y() / q.z() + k_.cy;
+      const Eigen::Vector2d px = *k_.project(q);
+      const double x = px.x(), y = px.y();
       tight = {std::min(tight.x0, x), std::min(tight.y0, y), std::max(tight.x1, x),
                std::max(tight.y1, y)};
     }
@@ -306,6 +316,8 @@ void SyntheticCamera::paint_objects(double t_s) {
     const DecalTexture* decal = scene_->decal(in.index);
     if (const auto* m = std::get_if<Marker>(&object)) {
       ObjectPainter::decal(frame_, *decal, m->centre_ne, m->yaw_rad, seabed - 0.002, in.rect);
+    } else if (const auto* c = std::get_if<Chessboard>(&object)) {
+      ObjectPainter::decal(frame_, *decal, c->centre_ne, c->yaw_rad, seabed - 0.002, in.rect);
     } else if (const auto* p = std::get_if<CrackedPanel>(&object)) {
       ObjectPainter::decal(frame_, *decal, p->centre_ne, p->yaw_rad, seabed - p->thickness_m,
                            in.rect);
@@ -346,7 +358,8 @@ void SyntheticCamera::list_objects(std::vector<camera::GroundTruthObject>& objec
     for (std::size_t p = in.first_point; p < in.first_point + in.point_count; ++p) {
       const Eigen::Vector3d q = frame_.pose.to_camera(points_[p]);
       if (q.z() < 0.02) continue;
-      const double x = k_.fx * q.x() / q.z() + k_.cx, y = k_.fy * q.y() / q.z() + k_.cy;
+      const Eigen::Vector2d px = *k_.project(q);
+      const double x = px.x(), y = px.y();
       if (x >= 0 && y >= 0 && x < k_.width && y < k_.height) ++inside;
     }
     const double fraction = in.point_count > 0

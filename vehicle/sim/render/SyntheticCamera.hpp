@@ -12,11 +12,11 @@
 
 namespace scorpion::vehicle::sim::render {
 
-// A pinhole camera on the hull that ray casts a PreparedScene: the seabed plane (one divide
-// per pixel on precomputed rays), the decals on it, the solids and the jellyfish over their
-// projected rectangles only, then the Akkaynak-Treibitz water through a range table and a
-// tone curve. No allocation per frame once the first frame has sized the buffers. One camera
-// per thread (it owns its buffers); the scene is shared.
+// A camera on the hull (square pixels, a Brown-Conrady lens) that ray casts a PreparedScene: the
+// seabed plane (one divide per pixel on precomputed rays), the decals on it, the solids and the
+// jellyfish over their projected rectangles only, then the Akkaynak-Treibitz water through a range
+// table and a tone curve. No allocation per frame once the first frame has sized the buffers. One
+// camera per thread (it owns its buffers); the scene is shared.
 class SyntheticCamera final : public camera::SyntheticView {
  public:
   SyntheticCamera(std::shared_ptr<const PreparedScene> scene, const image::CameraIntrinsics& k,
@@ -57,8 +57,10 @@ class SyntheticCamera final : public camera::SyntheticView {
   std::shared_ptr<const PreparedScene> scene_;
   image::CameraIntrinsics k_;
   CameraMount mount_;
-  std::vector<float> ray_norm_;  // |K^-1 (u, v, 1)| per pixel
-  std::vector<float> vignette_;  // lens falloff per pixel
+  std::vector<float> ray_xy_;       // ideal normalised x/z, y/z of each pixel's ray (lens undone)
+  std::vector<float> ray_norm_;     // |(x, y, 1)| per pixel
+  std::vector<float> pixel_scale_;  // a pixel's footprint in pinhole pixels (1 without a lens)
+  std::vector<float> vignette_;     // lens falloff per pixel
   std::vector<float> colour_;
   std::vector<float> depth_;
   std::vector<std::uint8_t> tone_;  // linear 0..1 in kToneSteps -> 8-bit gamma-encoded

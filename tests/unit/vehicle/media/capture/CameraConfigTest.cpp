@@ -19,7 +19,7 @@ TEST(CameraConfig, DefaultsAreTheSimulatorsFrontAndWideCameras) {
     EXPECT_EQ(c.height, 360);
     EXPECT_TRUE(c.problems().empty());
   }
-  EXPECT_NEAR(d[1].intrinsics().hfov_deg(), 102, 1e-9);
+  EXPECT_NEAR(d[1].intrinsics().hfov_deg(), 102, 1e-6);
 }
 
 TEST(CameraConfig, ProblemsNameTheCameraAndTheField) {

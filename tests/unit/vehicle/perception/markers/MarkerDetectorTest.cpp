@@ -118,6 +118,8 @@ Score run_set(int first_seed, int count, double min_turb, double max_turb, const
     const auto img = set.make(static_cast<std::uint64_t>(first_seed + i), min_turb, max_turb);
     image::Frame f;
     f.bgr = img.bgr;
+    // The camera the set renders through, as the live worker passes it.
+    f.intrinsics = sim::render::front_camera_intrinsics(img.bgr.cols, img.bgr.rows);
     std::vector<image::Detection> dets;
     EXPECT_FALSE(det.detect(f, dets));
     bool ok = true;

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "vehicle/image/LensPresets.hpp"
+
 #include "tests/unit/vehicle/sim/render/RenderTestScenes.hpp"
 
 namespace scorpion::vehicle::sim::render {
@@ -35,10 +37,18 @@ TEST(CameraMount, FollowsTheVehiclesHeading) {
 }
 
 TEST(CameraMount, PublishedFieldsOfView) {
-  EXPECT_NEAR(front_camera_intrinsics().hfov_deg(), 66, 1e-9);
-  EXPECT_NEAR(front_camera_intrinsics().vfov_deg(), 41, 1e-9);
-  EXPECT_NEAR(wide_camera_intrinsics(1280, 720).hfov_deg(), 102, 1e-9);
-  EXPECT_NEAR(wide_camera_intrinsics(1280, 720).vfov_deg(), 67, 1e-9);
+  const auto front = front_camera_intrinsics();
+  const auto wide = wide_camera_intrinsics(1280, 720);
+  // Square pixels, the horizontal field through the lens as specified, the vertical one what
+  // the lens and the 16:9 sensor give (a little under a pinhole's, the barrel squeezes it).
+  EXPECT_DOUBLE_EQ(front.fx, front.fy);
+  EXPECT_DOUBLE_EQ(wide.fx, wide.fy);
+  EXPECT_NEAR(front.hfov_deg(), 66, 1e-6);
+  EXPECT_NEAR(wide.hfov_deg(), 102, 1e-6);
+  EXPECT_NEAR(front.vfov_deg(), 39.6, 0.1);
+  EXPECT_NEAR(wide.vfov_deg(), 63.3, 0.1);
+  EXPECT_EQ(front.distortion, image::LensPresets::pi_camera3_flat_port());
+  EXPECT_EQ(wide.distortion, image::LensPresets::pi_camera3_wide_flat_port());
 }
 
 TEST(CameraMount, RefusesBrokenPoses) {
