@@ -132,6 +132,25 @@ ClientMessage parse_client_message(std::string_view text, std::int64_t* error_id
   if (type == "arm") return finish(r, ArmMsg{id});
   if (type == "disarm") return finish(r, DisarmMsg{id});
   if (type == "release_pilot") return finish(r, ReleasePilotMsg{id});
+  if (type == "request_pilot") {
+    std::string ignored;  // the console sends its name; the session's name is used
+    r.string("name", ignored, false, 64);
+    return finish(r, RequestPilotMsg{id});
+  }
+  if (type == "grant_pilot" || type == "deny_pilot") {
+    AnswerPilotMsg m;
+    m.id = id;
+    m.grant = type == "grant_pilot";
+    long long request = 0;
+    if (r.ok() && !j.contains("request_id")) {
+      r.fail("missing_field", "request_id",
+             "field 'request_id' is missing: the id of the request to answer (pilot_lease lists "
+             "them)");
+    }
+    r.integer("request_id", request, true, 1, 9'007'199'254'740'991LL);
+    m.request_id = static_cast<std::uint64_t>(request);
+    return finish(r, m);
+  }
   if (type == "set_mode") {
     SetModeMsg m{id, {}};
     read_mode_field(r, m.mode);
@@ -172,11 +191,13 @@ ClientMessage parse_client_message(std::string_view text, std::int64_t* error_id
     if (r.ok()) m.settings = j["settings"];
     return finish(r, m);
   }
-  return FieldError{"unknown_type",
-                    "message type '" + type +
-                        "' is not known; use hello, input, arm, disarm, set_mode, set_thruster, "
-                        "set_parameter, set_preprocess, set_yolo or release_pilot",
-                    "type"};
+  return FieldError{
+      "unknown_type",
+      "message type '" + type +
+          "' is not known; use hello, input, arm, disarm, set_mode, set_thruster, "
+          "set_parameter, set_preprocess, set_yolo, release_pilot, request_pilot, grant_pilot "
+          "or deny_pilot",
+      "type"};
 }
 
 }  // namespace scorpion::proto

@@ -34,6 +34,16 @@ struct SetModeMsg {
 struct ReleasePilotMsg {
   std::int64_t id = 0;
 };
+// request_pilot: ask the pilot for the seat (one pending request per session).
+struct RequestPilotMsg {
+  std::int64_t id = 0;
+};
+// grant_pilot / deny_pilot: the pilot's answer to a pending request.
+struct AnswerPilotMsg {
+  std::int64_t id = 0;
+  bool grant = false;
+  std::uint64_t request_id = 0;
+};
 struct SetThrusterMsg {
   std::int64_t id = 0;
   int thruster = 0;  // output index, from 0 in layout order
@@ -55,9 +65,9 @@ struct SetPerceptionMsg {
   nlohmann::json settings;  // an object
 };
 
-using ClientMessage =
-    std::variant<FieldError, HelloMsg, InputMsg, ArmMsg, DisarmMsg, SetModeMsg, ReleasePilotMsg,
-                 SetThrusterMsg, SetParameterMsg, SetPerceptionMsg>;
+using ClientMessage = std::variant<FieldError, HelloMsg, InputMsg, ArmMsg, DisarmMsg, SetModeMsg,
+                                   ReleasePilotMsg, RequestPilotMsg, AnswerPilotMsg, SetThrusterMsg,
+                                   SetParameterMsg, SetPerceptionMsg>;
 
 // Parses one WebSocket text frame; a FieldError says which field was wrong and why.
 // `id` (when present and an integer) is returned in error_id so the error can echo it.

@@ -16,6 +16,7 @@ struct PilotInfo {
   std::string name;
   std::string via;  // "ws" or "rest"
   std::int64_t since_utc_us = 0;
+  std::uint64_t session = 0;  // the holder's /ws session (0: REST); named in pilot_lease only
 };
 
 nlohmann::json pilot_json(const PilotInfo& p);

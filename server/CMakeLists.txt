@@ -4,12 +4,15 @@ add_library(scorpion_server STATIC
   CommandLine.cpp
   HttpSession.cpp
   ParameterTable.cpp
+  PilotHandover.cpp
   PilotLease.cpp
+  PilotRequests.cpp
   RestApi.cpp
   Server.cpp
   ServerConfig.cpp
   StaticFiles.cpp
   ThrusterLayoutJson.cpp
+  TokenBucket.cpp
   mavlink/AsioLink.cpp
   mavlink/UdpLink.cpp
   mavlink/StreamLink.cpp

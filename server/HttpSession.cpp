@@ -68,6 +68,10 @@ void HttpSession::on_read(error_code ec, std::size_t) {
   if (websocket::is_upgrade(req)) {
     std::string target(req.target());
     if (target.substr(0, target.find('?')) == "/ws") {
+      if (auto full = server_.refuse_websocket(req)) {
+        send(std::move(*full));
+        return;
+      }
       server_.start_websocket(stream_.release_socket(), std::move(req));
       return;
     }

@@ -91,9 +91,28 @@ bool PilotLease::expire_rest(std::int64_t now_ns) {
   return false;
 }
 
+std::uint64_t PilotLease::hand_to_ws(std::uint64_t session, const std::string& name,
+                                     std::int64_t now_ns, std::int64_t now_utc_us) {
+  const std::uint64_t before = holder_ ? holder_->session : 0;
+  holder_ = Holder{session, {}, name, now_utc_us, now_ns};
+  return before;
+}
+
+std::uint64_t PilotLease::hand_to_rest(const std::string& token, const std::string& name,
+                                       std::int64_t now_ns, std::int64_t now_utc_us) {
+  const std::uint64_t before = holder_ ? holder_->session : 0;
+  holder_ = Holder{0, token, name, now_utc_us, now_ns};
+  return before;
+}
+
+std::int64_t PilotLease::idle_ns(std::int64_t now_ns) const {
+  return holder_ ? now_ns - holder_->last_activity_ns : 0;
+}
+
 proto::PilotInfo PilotLease::info() const {
   if (!holder_) return {};
-  return {true, holder_->name, holder_->session != 0 ? "ws" : "rest", holder_->since_utc_us};
+  return {true, holder_->name, holder_->session != 0 ? "ws" : "rest", holder_->since_utc_us,
+          holder_->session};
 }
 
 }  // namespace scorpion::server

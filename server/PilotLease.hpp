@@ -34,6 +34,17 @@ class PilotLease {
   void input_received(std::int64_t now_ns);
   // True (and the lease is dropped) when a REST holder's input went stale.
   bool expire_rest(std::int64_t now_ns);
+  // A hand-over: the lease goes to this session (or REST token) whoever held it; returns the
+  // session that held it before (0: a REST holder or nobody).
+  std::uint64_t hand_to_ws(std::uint64_t session, const std::string& name, std::int64_t now_ns,
+                           std::int64_t now_utc_us);
+  std::uint64_t hand_to_rest(const std::string& token, const std::string& name, std::int64_t now_ns,
+                             std::int64_t now_utc_us);
+  // How long the holder has sent no input or command (0 when nobody holds the lease).
+  [[nodiscard]] std::int64_t idle_ns(std::int64_t now_ns) const;
+  [[nodiscard]] std::int64_t timeout_ns() const { return rest_timeout_ns_; }
+  // A fresh random token (32 hex digits).
+  static std::string new_token();
 
   [[nodiscard]] proto::PilotInfo info() const;
   [[nodiscard]] bool held() const { return holder_.has_value(); }
@@ -47,7 +58,6 @@ class PilotLease {
     std::int64_t last_activity_ns = 0;
   };
   [[nodiscard]] proto::FieldError taken() const;
-  static std::string new_token();
 
   std::int64_t rest_timeout_ns_;
   std::optional<Holder> holder_;

@@ -6,6 +6,7 @@
 #include "proto/ClientMessages.hpp"
 #include "proto/EmbeddedDocuments.hpp"
 #include "proto/ServerMessages.hpp"
+#include "server/PilotHandover.hpp"
 #include "server/VehicleGateway.hpp"
 #include "server/WsHub.hpp"
 #include "server/auth/AuthService.hpp"
@@ -77,6 +78,27 @@ http::status status_for(std::string_view code) {
 Response refusal_response(const Request& req, const ControlEvent& e) {
   return error_response(req, status_for(e.code_str()),
                         {std::string(e.code_str()), std::string(e.message_str()), ""});
+}
+
+// A request id from the path: a positive integer, else nothing.
+std::optional<std::uint64_t> request_id(const std::string& text) {
+  std::uint64_t id = 0;
+  const auto [p, ec] = std::from_chars(text.data(), text.data() + text.size(), id);
+  if (ec != std::errc() || p != text.data() + text.size() || id == 0) return std::nullopt;
+  return id;
+}
+
+Response unknown_request(const Request& req, const std::string& id) {
+  return error_response(
+      req, http::status::not_found,
+      {"not_found",
+       "no request to pilot '" + id + "'; GET /api/v1/pilot lists the waiting ones with their ids",
+       "id"});
+}
+
+Response no_handover(const Request& req) {
+  return error_response(req, http::status::service_unavailable,
+                        {"unavailable", "this server takes no requests to pilot", ""});
 }
 
 }  // namespace
@@ -225,6 +247,63 @@ void RestApi::put_parameter(const Request& req, const std::string& name, const j
       });
 }
 
+bool RestApi::claimant(const Request& req, const json& body, const Respond& respond,
+                       std::string& name, std::string& token) {
+  proto::FieldReader r(body);
+  r.string("name", name, false, 64);
+  if (!r.ok()) {
+    respond(error_response(req, http::status::bad_request, *r.error()));
+    return false;
+  }
+  if (name.empty()) name = "rest-client";
+  if (auth_ != nullptr && auth_->required()) {  // the gate let only a logged-in session here
+    if (const auto s = auth_->session_of(req)) {
+      token = s->token;
+      name = s->name;
+    }
+  }
+  return true;
+}
+
+void RestApi::request_pilot(const Request& req, const json& body, const Respond& respond) {
+  // The lease, once granted, is held with this token: the login's; without auth the one an
+  // earlier request answered (asking again renews that request), or a new one.
+  std::string name;
+  std::string token = bearer_token(req);
+  if (!claimant(req, body, respond, name, token)) return;
+  if (token.empty()) token = PilotLease::new_token();
+  const auto asked = handover_->request(0, token, name);
+  if (asked.error) {
+    const bool full = asked.error->code == "too_many_requests";
+    respond(error_response(req, full ? http::status::too_many_requests : http::status::conflict,
+                           *asked.error));
+    return;
+  }
+  json out = handover_->lease_json();
+  out["request"] = *handover_->request_json(asked.request.id);
+  out["token"] = token;
+  out["input_timeout_s"] = gateway_.input_timeout_s();
+  respond(
+      json_response(req, asked.granted ? http::status::ok : http::status::accepted, out.dump()));
+}
+
+void RestApi::answer_request(const Request& req, const std::string& id, bool grant,
+                             const Respond& respond) {
+  const auto n = request_id(id);
+  if (!n) {
+    respond(unknown_request(req, id));
+    return;
+  }
+  const std::string by = gateway_.lease().info().name;
+  if (auto e = handover_->answer(*n, grant, by)) {
+    respond(error_response(req, http::status::not_found, *e));
+    return;
+  }
+  json out = handover_->lease_json();
+  out["request"] = *handover_->request_json(*n);
+  respond(json_response(req, http::status::ok, out.dump()));
+}
+
 const std::vector<RestApi::Route>& RestApi::routes() {
   static const std::vector<Route> r = {
       {"GET", "/api/v1/state"},
@@ -234,6 +313,11 @@ const std::vector<RestApi::Route>& RestApi::routes() {
       {"GET", "/api/v1/openapi.json"},
       {"POST", "/api/v1/pilot"},
       {"DELETE", "/api/v1/pilot"},
+      {"GET", "/api/v1/pilot"},
+      {"POST", "/api/v1/pilot/requests"},
+      {"GET", "/api/v1/pilot/requests/{id}"},
+      {"POST", "/api/v1/pilot/requests/{id}/grant"},
+      {"POST", "/api/v1/pilot/requests/{id}/deny"},
       {"POST", "/api/v1/arm"},
       {"POST", "/api/v1/disarm"},
       {"PUT", "/api/v1/mode"},
@@ -378,6 +462,20 @@ void RestApi::handle(const Request& req, Respond respond) {
                           (manipulators_ ? manipulators_->state_json() : none).dump()));
     return;
   }
+  if (route == "GET /pilot" || route == "GET /pilot/requests/{id}") {
+    if (handover_ == nullptr) {
+      respond(no_handover(req));
+      return;
+    }
+    if (route == "GET /pilot") {
+      respond(json_response(req, http::status::ok, handover_->lease_json().dump()));
+      return;
+    }
+    const auto n = request_id(param);
+    const auto j = n ? handover_->request_json(*n) : std::nullopt;
+    respond(j ? json_response(req, http::status::ok, j->dump()) : unknown_request(req, param));
+    return;
+  }
   if (route == "GET /openapi.json") {
     respond(json_response(req, http::status::ok, std::string(proto::openapi_document())));
     return;
@@ -398,21 +496,8 @@ void RestApi::handle(const Request& req, Respond respond) {
     return;
   }
   if (route == "POST /pilot") {
-    proto::FieldReader r(body);
-    std::string name;
-    r.string("name", name, false, 64);
-    if (!r.ok()) {
-      respond(error_response(req, http::status::bad_request, *r.error()));
-      return;
-    }
-    if (name.empty()) name = "rest-client";
-    std::string token;
-    if (auth_ != nullptr && auth_->required()) {  // the gate let only a logged-in session here
-      if (const auto s = auth_->session_of(req)) {
-        token = s->token;
-        name = s->name;
-      }
-    }
+    std::string name, token;
+    if (!claimant(req, body, respond, name, token)) return;
     if (auto e = lease.acquire_rest(name, clock.now_mono_ns(), clock.now_utc_us(), token)) {
       respond(error_response(req, http::status::conflict, *e));
       return;
@@ -426,6 +511,17 @@ void RestApi::handle(const Request& req, Respond respond) {
     return;
   }
 
+  const bool answering =
+      route == "POST /pilot/requests/{id}/grant" || route == "POST /pilot/requests/{id}/deny";
+  if ((route == "POST /pilot/requests" || answering) && handover_ == nullptr) {
+    respond(no_handover(req));
+    return;
+  }
+  if (route == "POST /pilot/requests") {
+    request_pilot(req, body, respond);
+    return;
+  }
+
   // Everything below commands the vehicle: the lease is needed.
   const std::string token = bearer_token(req);
   if (auto e = lease.check_token(token)) {
@@ -435,6 +531,10 @@ void RestApi::handle(const Request& req, Respond respond) {
     return;
   }
 
+  if (answering) {
+    answer_request(req, param, route == "POST /pilot/requests/{id}/grant", respond);
+    return;
+  }
   if (route == "DELETE /pilot") {
     lease.release_rest(token);
     gateway_.pilot_lost();

@@ -12,6 +12,7 @@ namespace scorpion::server {
 
 class VehicleGateway;
 class WsHub;
+class PilotHandover;
 namespace video {
 class VideoService;
 }
@@ -53,6 +54,8 @@ class RestApi {
   // With auth.required, the lease is taken by a logged-in session under its account's name
   // and its token is the session's (one Bearer token for everything).
   void set_auth(auth::AuthService* a) { auth_ = a; }
+  // Requests to pilot (GET /pilot, /pilot/requests...); without it they answer 503.
+  void set_handover(PilotHandover* h) { handover_ = h; }
   void handle(const Request& req, Respond respond);
 
  private:
@@ -61,6 +64,15 @@ class RestApi {
                     Respond respond);
   void put_parameter(const Request& req, const std::string& name, const nlohmann::json& body,
                      Respond respond);
+  // Who claims the lease (POST /pilot, /pilot/requests): the body's name, or with auth the
+  // login's name and token; false (and the 400 answered) for a bad name.
+  bool claimant(const Request& req, const nlohmann::json& body, const Respond& respond,
+                std::string& name, std::string& token);
+  // POST /pilot/requests: nobody piloting gives the lease at once (200), else 202 pending.
+  void request_pilot(const Request& req, const nlohmann::json& body, const Respond& respond);
+  // POST /pilot/requests/{id}/grant|deny, by the lease's holder (checked before).
+  void answer_request(const Request& req, const std::string& id, bool grant,
+                      const Respond& respond);
 
   VehicleGateway& gateway_;
   WsHub& hub_;
@@ -70,6 +82,7 @@ class RestApi {
   perception::PerceptionService* perception_;  // detection counts; null = none
   auth::AuthService* auth_ = nullptr;
   manipulator::ManipulatorService* manipulators_ = nullptr;
+  PilotHandover* handover_ = nullptr;
   // Dry runs get a solver of their own: the control loop's is never touched from here.
   vehicle::control::AllocationStage dry_run_;
 };

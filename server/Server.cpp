@@ -2,6 +2,7 @@
 
 #include <iostream>
 
+#include "proto/ServerMessages.hpp"
 #include "server/HttpSession.hpp"
 #include "server/WsSession.hpp"
 
@@ -38,6 +39,7 @@ Server::Server(net::io_context& ioc, const ServerConfig& cfg, vehicle::control::
       acceptor_(net::make_strand(ioc)),
       gateway_(ioc, loop, clock, cfg),
       hub_(ioc, gateway_, cfg.telemetry_hz),
+      handover_(ioc, gateway_, hub_, cfg.auth.request_timeout_s),
       cameras_(clock, ice_addresses(cfg), cfg.webrtc_test_camera),
       video_(ioc, hub_, gateway_, clock, cameras_),
       perception_(ioc, hub_, cameras_),
@@ -53,6 +55,8 @@ Server::Server(net::io_context& ioc, const ServerConfig& cfg, vehicle::control::
   rest_.set_manipulators(&manipulators_);
   hub_.set_manipulators(&manipulators_);
   rest_.set_auth(&auth_);
+  hub_.set_handover(&handover_);
+  rest_.set_handover(&handover_);
 }
 
 void Server::start() {
@@ -79,6 +83,7 @@ void Server::start() {
   gateway_.start();
   hub_.start();
   manipulators_.start();
+  handover_.start();
   do_accept();
 }
 
@@ -96,6 +101,7 @@ void Server::shutdown() {
   webrtc_.close_all();
   perception_.stop();
   manipulators_.stop();
+  handover_.stop();
   cameras_.end_streams();
   video_.stop();
   gateway_.stop();
@@ -151,6 +157,24 @@ void Server::start_stream(tcp::socket socket, const Request& req) {
 std::optional<Response> Server::refuse(const Request& req) {
   const std::string_view target(req.target().data(), req.target().size());
   return auth_.refuse(req, std::string(target.substr(0, target.find('?'))));
+}
+
+std::optional<Response> Server::refuse_websocket(const Request& req) const {
+  const auto open = hub_.size();
+  if (open < static_cast<std::size_t>(cfg_.max_clients)) return std::nullopt;
+  auto res = json_response(
+      req, http::status::service_unavailable,
+      proto::rest_error({"too_many_clients",
+                         std::to_string(open) +
+                             " WebSocket clients are connected, the most this vehicle takes "
+                             "(server.max_clients " +
+                             std::to_string(cfg_.max_clients) +
+                             "); close a console or raise the limit, then connect again",
+                         ""})
+          .dump());
+  res.set(http::field::retry_after, "5");
+  res.keep_alive(false);
+  return res;
 }
 
 void Server::start_websocket(tcp::socket socket, Request req) {

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "server/Net.hpp"
+#include "server/PilotHandover.hpp"
 #include "server/RestApi.hpp"
 #include "server/ServerConfig.hpp"
 #include "server/StaticFiles.hpp"
@@ -49,6 +50,8 @@ class Server {
   void start_stream(tcp::socket socket, const Request& req);
   // A refusal for a request (HTTP, stream or /ws upgrade) its sender may not make (auth).
   [[nodiscard]] std::optional<Response> refuse(const Request& req);
+  // 503 naming the limit when server.max_clients /ws sessions are open already.
+  [[nodiscard]] std::optional<Response> refuse_websocket(const Request& req) const;
   video::VideoService& video() { return video_; }
   perception::PerceptionService& perception() { return perception_; }
 
@@ -61,6 +64,7 @@ class Server {
   tcp::acceptor acceptor_;
   VehicleGateway gateway_;
   WsHub hub_;
+  PilotHandover handover_;  // requests to pilot, grants and denials
   // Every camera and its branches; MJPEG (video_), WebRTC and recording consume it.
   vehicle::media::CameraSet cameras_;
   video::VideoService video_;

@@ -125,6 +125,19 @@ const std::vector<Key>& keys() {
           "server", "ws_idle_timeout_s", "number", 0.5, 60,
           "a WebSocket client that answers no ping for this long is disconnected",
           [](auto& c) -> auto& { return c.ws_idle_timeout_s; }),
+      bound(
+          "server", "ws_rate_limit", "number", 1, 10000,
+          "messages a second one WebSocket client may send (a token bucket; input at 50 Hz "
+          "needs 50); more are refused with rate_limited and the socket stays open",
+          [](auto& c) -> auto& { return c.ws_rate_limit; }),
+      bound(
+          "server", "ws_rate_burst", "number", 1, 100000,
+          "messages a WebSocket client may send at once above ws_rate_limit (the bucket's size)",
+          [](auto& c) -> auto& { return c.ws_rate_burst; }),
+      bound(
+          "server", "max_clients", "integer", 1, 10000,
+          "WebSocket clients at once (pilot and observers); one more is refused with HTTP 503",
+          [](auto& c) -> auto& { return c.max_clients; }),
       enum_key(
           "server", "backend", vehicle::backend::kBackendNames,
           "vehicle backend: sim (the built-in simulator), ardusub (a Pixhawk running ArduSub "

@@ -30,6 +30,11 @@ struct ServerConfig {
   std::size_t ws_backlog_messages =
       256;  // reliable messages queued for one client before it is cut
   std::size_t ws_backlog_bytes = 1 << 20;
+  // Per /ws client: messages a second (a token bucket) and the burst above it; past them a
+  // message is refused with rate_limited and the socket stays open.
+  double ws_rate_limit = 200;
+  double ws_rate_burst = 400;
+  int max_clients = 64;  // open /ws sessions; one more upgrade is refused with 503
   // WebRTC and recording (server/webrtc, server/recording)
   std::string webrtc_ice_addresses;          // comma-separated; empty = every up interface
   std::string webrtc_ice_loopback = "auto";  // auto: 127.0.0.1 only when nothing else; always

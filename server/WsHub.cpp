@@ -1,6 +1,7 @@
 #include "server/WsHub.hpp"
 
 #include "proto/ServerMessages.hpp"
+#include "server/PilotHandover.hpp"
 #include "server/WsSession.hpp"
 #include "server/manipulator/ManipulatorService.hpp"
 
@@ -18,7 +19,10 @@ WsHub::WsHub(net::io_context& ioc, VehicleGateway& gateway, double telemetry_hz)
                                      e.t_mono_ns, e.t_utc_us));
     }
   });
-  gateway_.on_pilot([this] { broadcast_state(); });
+  gateway_.on_pilot([this] {
+    broadcast_state();
+    if (handover_ != nullptr) handover_->broadcast();
+  });
 }
 
 void WsHub::start() {
@@ -51,6 +55,12 @@ void WsHub::broadcast(const nlohmann::json& msg) {
   for (auto& [id, weak] : sessions_) {
     if (auto s = weak.lock(); s && s->greeted()) s->send_reliable(text);
   }
+}
+
+void WsHub::send_to(std::uint64_t id, const nlohmann::json& msg) {
+  const auto it = sessions_.find(id);
+  if (it == sessions_.end()) return;
+  if (auto s = it->second.lock()) s->send_reliable(std::make_shared<const std::string>(msg.dump()));
 }
 
 void WsHub::broadcast_detections(const std::string& camera, const nlohmann::json& msg) {

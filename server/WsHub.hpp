@@ -10,6 +10,7 @@
 namespace scorpion::server {
 
 class WsSession;
+class PilotHandover;
 namespace manipulator {
 class ManipulatorService;
 }
@@ -28,6 +29,8 @@ class WsHub {
   void join(const std::shared_ptr<WsSession>& s);
   void leave(std::uint64_t id);
   void broadcast(const nlohmann::json& msg);
+  // One session's reliable message (nothing if it has gone).
+  void send_to(std::uint64_t id, const nlohmann::json& msg);
   // A camera's detections: a slow client gets the newest, never a backlog (nor a cut).
   void broadcast_detections(const std::string& camera, const nlohmann::json& msg);
   // The current state message (armed, mode, pilot, link), sent to all or to one.
@@ -38,6 +41,9 @@ class WsHub {
   // The arms: their state goes out with every other telemetry tick; sessions command them.
   void set_manipulators(manipulator::ManipulatorService* m) { manipulators_ = m; }
   [[nodiscard]] manipulator::ManipulatorService* manipulators() const { return manipulators_; }
+  // The pilot hand-over: every change of pilot also goes out as `pilot_lease`.
+  void set_handover(PilotHandover* h) { handover_ = h; }
+  [[nodiscard]] PilotHandover* handover() const { return handover_; }
 
  private:
   void tick();
@@ -51,6 +57,7 @@ class WsHub {
   std::map<std::uint64_t, std::weak_ptr<WsSession>> sessions_;
   bool stopped_ = false;
   manipulator::ManipulatorService* manipulators_ = nullptr;
+  PilotHandover* handover_ = nullptr;
 };
 
 }  // namespace scorpion::server

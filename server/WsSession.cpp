@@ -1,7 +1,10 @@
 #include "server/WsSession.hpp"
 
+#include <cstdio>
+
 #include "proto/ProtocolVersion.hpp"
 #include "proto/ServerMessages.hpp"
+#include "server/PilotHandover.hpp"
 #include "server/VehicleGateway.hpp"
 #include "server/WsHub.hpp"
 #include "server/auth/AuthService.hpp"
@@ -15,6 +18,17 @@ using nlohmann::json;
 using vehicle::control::ControlCommand;
 using vehicle::control::ControlEvent;
 
+namespace {
+
+// 100, 12.5: a configured figure as a person wrote it.
+std::string number_text(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", v);
+  return b;
+}
+
+}  // namespace
+
 WsSession::WsSession(tcp::socket&& socket, WsHub& hub, VehicleGateway& gateway,
                      const ServerConfig& cfg, std::uint64_t id, std::string peer,
                      webrtc::WebRtcService* webrtc, perception::PerceptionService* perception)
@@ -26,7 +40,28 @@ WsSession::WsSession(tcp::socket&& socket, WsHub& hub, VehicleGateway& gateway,
       peer_(std::move(peer)),
       webrtc_(webrtc),
       perception_(perception),
-      ping_timer_(ws_.get_executor()) {}
+      ping_timer_(ws_.get_executor()),
+      rate_(cfg.ws_rate_limit, cfg.ws_rate_burst) {}
+
+bool WsSession::within_rate() {
+  const std::int64_t now = gateway_.clock().now_mono_ns();
+  if (rate_.take(now)) return true;
+  ++rate_dropped_;
+  if (!rate_told_ || now - rate_told_ns_ >= 1'000'000'000) {
+    // One error a second at most: a flood is not answered by a flood (nor cut by the backlog).
+    reply_error({"rate_limited",
+                 std::to_string(rate_dropped_) +
+                     " message(s) dropped: this client sends more "
+                     "than " +
+                     number_text(rate_.rate()) + " a second (burst " + number_text(rate_.burst()) +
+                     ", server.ws_rate_limit); nothing was done for them",
+                 ""});
+    rate_dropped_ = 0;
+    rate_told_ns_ = now;
+    rate_told_ = true;
+  }
+  return false;
+}
 
 void WsSession::set_account(auth::AuthService* auth, std::optional<auth::Role> role,
                             std::string name) {
@@ -104,7 +139,7 @@ void WsSession::on_read(error_code ec, std::size_t) {
                  "the message has " + std::to_string(buffer_.size()) + " bytes; the limit is " +
                      std::to_string(kMaxMessageBytes) + " bytes (64 KiB): nothing was done",
                  ""});
-  } else {
+  } else if (within_rate()) {
     const auto data = buffer_.cdata();
     handle_text(std::string_view(static_cast<const char*>(data.data()), data.size()));
   }
@@ -156,6 +191,57 @@ void WsSession::handle_hello(const proto::HelloMsg& m) {
   reply(w);
   if (refused) reply_error(*refused);
   if (first) reply(hub_.state_message());
+  if (auto* h = hub_.handover()) reply(h->lease_message());
+}
+
+void WsSession::handle_request_pilot(std::int64_t id) {
+  auto* h = hub_.handover();
+  if (!allowed("request_pilot", id)) return;
+  if (h == nullptr) {
+    reply_error({"unavailable", "this server takes no requests to pilot", "type"}, id);
+    return;
+  }
+  const auto asked = h->request(id_, {}, name_);
+  if (asked.error) {
+    reply_error(*asked.error, id);
+    return;
+  }
+  if (asked.granted) role_ = proto::Role::kPilot;
+  json ack = {{"type", "ack"},
+              {"command", "request_pilot"},
+              {"request_id", asked.request.id},
+              {"message", asked.granted ? std::string("nobody held the lease: you are the pilot")
+                                        : "request " + std::to_string(asked.request.id) +
+                                              " sent: waiting for the pilot '" +
+                                              gateway_.lease().info().name + "'"}};
+  if (id != 0) ack["id"] = id;
+  reply(ack);
+}
+
+void WsSession::handle_answer_pilot(const proto::AnswerPilotMsg& m) {
+  const char* command = m.grant ? "grant_pilot" : "deny_pilot";
+  if (!allowed(command, m.id)) return;
+  auto* h = hub_.handover();
+  if (h == nullptr) {
+    reply_error({"unavailable", "this server takes no requests to pilot", "type"}, m.id);
+    return;
+  }
+  if (!is_pilot()) {
+    reply_error({"not_pilot", "only the pilot answers requests to pilot", "type"}, m.id);
+    return;
+  }
+  if (auto e = h->answer(m.request_id, m.grant, name_)) {
+    reply_error(*e, m.id);
+    return;
+  }
+  if (m.grant) role_ = proto::Role::kObserver;
+  json ack = {{"type", "ack"},
+              {"command", command},
+              {"request_id", m.request_id},
+              {"message", m.grant ? "the seat is handed over: you are an observer now"
+                                  : "request " + std::to_string(m.request_id) + " declined"}};
+  if (m.id != 0) ack["id"] = m.id;
+  reply(ack);
 }
 
 void WsSession::answer(bool ok, const char* command, const std::string& message,
@@ -245,6 +331,14 @@ void WsSession::handle_text(std::string_view text) {
   }
   if (auto* p = std::get_if<proto::SetPerceptionMsg>(&msg)) {
     handle_perception(*p);
+    return;
+  }
+  if (auto* rp = std::get_if<proto::RequestPilotMsg>(&msg)) {
+    handle_request_pilot(rp->id);
+    return;
+  }
+  if (auto* ap = std::get_if<proto::AnswerPilotMsg>(&msg)) {
+    handle_answer_pilot(*ap);
     return;
   }
   if (!is_pilot()) {
@@ -454,6 +548,7 @@ void WsSession::finish() {
   ping_timer_.cancel();
   if (webrtc_ != nullptr) webrtc_->session_closed(id_);
   hub_.leave(id_);
+  if (auto* h = hub_.handover()) h->session_closed(id_);
   if (gateway_.lease().release_ws(id_)) gateway_.pilot_lost();
 }
 

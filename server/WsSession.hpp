@@ -9,6 +9,7 @@
 #include "proto/ClientMessages.hpp"
 #include "server/Net.hpp"
 #include "server/ServerConfig.hpp"
+#include "server/TokenBucket.hpp"
 
 namespace scorpion::server {
 
@@ -81,7 +82,13 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
   bool handle_manipulator(std::string_view text, std::int64_t id);
   // set_preprocess / set_yolo: the pilot's, checked and applied by PerceptionService as REST.
   void handle_perception(const proto::SetPerceptionMsg& m);
+  // request_pilot, grant_pilot / deny_pilot: the hand-over (PilotHandover).
+  void handle_request_pilot(std::int64_t id);
+  void handle_answer_pilot(const proto::AnswerPilotMsg& m);
   void ping_tick();
+  // False (the message dropped, and at most once a second a rate_limited error saying how
+  // many) when the client sends faster than server.ws_rate_limit allows.
+  bool within_rate();
   bool is_pilot() const;
   // False (and the error sent) when the account may not send this message type.
   bool allowed(std::string_view type, std::int64_t id);
@@ -115,6 +122,10 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
   std::string account_name_;
   net::steady_timer ping_timer_;
   bool pinging_ = false;
+  TokenBucket rate_;
+  std::uint64_t rate_dropped_ = 0;  // messages refused since the last rate_limited error
+  std::int64_t rate_told_ns_ = 0;
+  bool rate_told_ = false;
 };
 
 }  // namespace scorpion::server

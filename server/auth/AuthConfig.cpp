@@ -61,6 +61,8 @@ void apply_pilot_section(const json& body, AuthConfig& cfg, const std::string& o
     const std::string key = "pilot." + name;
     if (name == "lease_timeout_s") {
       cfg.lease_timeout_s = number_in(v, 1, 3600, key, origin);
+    } else if (name == "request_timeout_s") {
+      cfg.request_timeout_s = number_in(v, 1, 3600, key, origin);
     } else {
       fail(origin, key, v, "unknown key (see scorpiond --help-config)");
     }
@@ -75,7 +77,7 @@ json auth_section_json(const AuthConfig& cfg) {
 }
 
 json pilot_section_json(const AuthConfig& cfg) {
-  return {{"lease_timeout_s", cfg.lease_timeout_s}};
+  return {{"lease_timeout_s", cfg.lease_timeout_s}, {"request_timeout_s", cfg.request_timeout_s}};
 }
 
 std::string auth_keys_reference() {
@@ -93,7 +95,12 @@ std::string auth_keys_reference() {
          "      how long a login lasts\n"
          "  pilot.lease_timeout_s (number, 1 to 3600, default 30)\n"
          "      a REST pilot lease with no command for this long is free again (the thrusters "
-         "go neutral after control.input_timeout_s already)\n";
+         "go neutral after control.input_timeout_s already); with a request to pilot waiting, a "
+         "pilot "
+         "silent this long hands the seat to the oldest request\n"
+         "  pilot.request_timeout_s (number, 1 to 3600, default 30)\n"
+         "      a request to pilot (request_pilot, POST /api/v1/pilot/requests) the pilot has not "
+         "answered by then expires\n";
 }
 
 }  // namespace scorpion::server::auth

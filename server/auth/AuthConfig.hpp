@@ -14,6 +14,8 @@ struct AuthConfig {
   // pilot.lease_timeout_s: a lease with no command for this long is free again; separate from
   // input staleness (control.input_timeout_s), which only makes the thrusters neutral.
   double lease_timeout_s = 30;
+  // pilot.request_timeout_s: a request to pilot the pilot has not answered by then expires.
+  double request_timeout_s = 30;
 };
 
 // Applies one section over cfg; throws std::runtime_error naming origin, the key and what is

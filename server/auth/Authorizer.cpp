@@ -16,7 +16,7 @@ struct RouteRule {
 
 // First match wins; a route not listed needs kRead for GET and kCommand otherwise, so a route
 // added later is never open by accident.
-constexpr std::array<RouteRule, 20> kRoutes{{
+constexpr std::array<RouteRule, 24> kRoutes{{
     {"POST", "/api/v1/login", Permission::kPublic},
     {"POST", "/api/v1/logout", Permission::kPublic},
     {"GET", "/api/v1/auth", Permission::kPublic},
@@ -37,6 +37,10 @@ constexpr std::array<RouteRule, 20> kRoutes{{
     {"DELETE", "/api/v1/users/{name}", Permission::kDestructive},
     {"DELETE", "/api/v1/detections/counts", Permission::kCommand},
     {"POST", "/api/v1/pilot", Permission::kCommand},
+    {"GET", "/api/v1/pilot", Permission::kRead},                          // who pilots, who asked
+    {"POST", "/api/v1/pilot/requests", Permission::kCommand},             // ask for the seat
+    {"POST", "/api/v1/pilot/requests/{id}/grant", Permission::kCommand},  // and the lease
+    {"POST", "/api/v1/pilot/requests/{id}/deny", Permission::kCommand},
 }};
 
 struct MessageRule {
@@ -44,7 +48,7 @@ struct MessageRule {
   Permission needs;
 };
 
-constexpr std::array<MessageRule, 17> kMessages{{
+constexpr std::array<MessageRule, 18> kMessages{{
     {"hello", Permission::kRead},
     {"hello_pilot", Permission::kCommand},  // a hello with role pilot: the seat, never anonymous
     {"webrtc_start", Permission::kRead},
@@ -57,7 +61,8 @@ constexpr std::array<MessageRule, 17> kMessages{{
     {"set_mode", Permission::kCommand},
     {"release_pilot", Permission::kCommand},
     {"request_pilot", Permission::kCommand},
-    {"grant_pilot", Permission::kCommand},
+    {"grant_pilot", Permission::kCommand},  // and the lease, checked after the role
+    {"deny_pilot", Permission::kCommand},
     {"set_preprocess", Permission::kCommand},
     {"set_yolo", Permission::kCommand},
     {"set_thruster", Permission::kDestructive},

@@ -199,15 +199,18 @@ test('cockpit: layout at four sizes, HUD, panels, H, mapping editor, observer', 
     const sentTypes = await observer.evaluate(() => [...new Set(window.__sent.map((m) => m.type))]);
     assert.deepEqual(sentTypes.filter((t) => t !== 'hello' && !t.startsWith('webrtc_')), [], 'what the observer sent');
 
-    // Request to pilot: the vehicle's answer, whatever it is, is shown.
+    // Request to pilot: the pilot holds the seat, so the request waits for their answer (the
+    // hand-over itself is tests/browser/handover.test.mjs).
     await observer.click('#request-pilot');
     // The button records the vehicle's answer when it comes; the status line beside it is shared
     // with the tools (a snapshot pressed above may still report into it), so it is no signal.
     await observer.waitForFunction(() => document.getElementById('request-pilot').dataset.answer !== undefined,
       null, { timeout: 10000 });
     const answer = await observer.textContent('#request-status');
-    assert.ok(answer.length > 0, 'the answer to request_pilot is shown');
-    console.log(`request_pilot answer: ${answer}`);
+    assert.equal(await observer.evaluate(() => document.getElementById('request-pilot').dataset.answer), 'waiting');
+    assert.match(answer, /waiting for the pilot 'cockpit-test'/);
+    assert.match(await observer.textContent('#request-pilot'), /Waiting for the pilot/);
+    assert.equal(await observer.locator('#pilot-asked').isVisible(), true, 'the observer sees who asked');
     assert.deepEqual(await observer.evaluate(() => window.__sent.filter((m) => m.type === 'request_pilot').length), 1);
 
     assert.deepEqual(problems, [], 'no page error, console error or failed request');

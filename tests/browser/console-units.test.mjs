@@ -283,6 +283,41 @@ describe('connection', () => {
       assert.equal(SocketDouble.instances.length, 1, 'no reconnect was needed');
     }));
 
+  test('pilot_lease names the holder by session: a grant makes this console the pilot, a hand-over ends it', () =>
+    withOpenClient(async (client, ws) => {
+      ws.serverSends(welcome('observer', { name: 'alice', via: 'ws', since_utc_us: 1 }));
+      const lease = (pilot, requests = []) => ({ type: 'pilot_lease', pilot, requests, request_timeout_s: 30, lease_timeout_s: 30 });
+      const alice = { name: 'alice', via: 'ws', since_utc_us: 1, session: 's9' };
+      ws.serverSends(lease(alice, [{ id: 4, name: 'tester', via: 'ws', session: 's1', t_utc_us: 2, expires_utc_us: 30e6 }]));
+      assert.equal(client.role, 'observer');
+      assert.equal(client.lease.requests[0].id, 4);
+      const asked = client.requestPilot();
+      const msg = ws.sent.find((m) => m.type === 'request_pilot');
+      ws.serverSends({ type: 'ack', id: msg.id, command: 'request_pilot', request_id: 4 });
+      assert.equal((await asked).request_id, 4);
+      const answers = [];
+      client.addEventListener('pilot_answer', (e) => answers.push(e.detail.outcome));
+      ws.serverSends({ type: 'pilot_answer', request_id: 4, outcome: 'granted', message: 'you are the pilot now' });
+      ws.serverSends(lease({ name: 'tester', via: 'ws', since_utc_us: 3, session: 's1' }));
+      assert.deepEqual(answers, ['granted']);
+      assert.ok(client.isPilot, 'granted: this session holds the lease');
+      assert.equal(client.wantPilot, true, 'a reconnect asks for the seat again');
+      // Same name, other session: the seat went to another console.
+      ws.serverSends(lease({ name: 'tester', via: 'ws', since_utc_us: 4, session: 's2' }));
+      assert.equal(client.isPilot, false);
+      assert.equal(client.wantPilot, false);
+      const grant = client.answerRequest(7, true);
+      const g = ws.sent.find((m) => m.type === 'grant_pilot');
+      assert.equal(g.request_id, 7);
+      ws.serverSends({ type: 'error', id: g.id, code: 'not_pilot', message: 'only the pilot answers', field: 'type' });
+      await assert.rejects(grant, (err) => err.code === 'not_pilot');
+      const deny = client.answerRequest(7, false);
+      const d = ws.sent.at(-1);
+      assert.deepEqual([d.type, d.request_id], ['deny_pilot', 7]);
+      ws.serverSends({ type: 'ack', id: d.id, command: 'deny_pilot', request_id: 7 });
+      await deny;
+    }));
+
   test('a state naming someone else ends this session being pilot', () =>
     withOpenClient(async (client, ws) => {
       ws.serverSends(pilotWelcome(1));

@@ -10,6 +10,7 @@ import { banners, currentStatus, pilotLabel } from '../../web/js/status-view.js'
 import { readouts, setpointLabel } from '../../web/js/telemetry-view.js';
 import { capacityCells, thrusterRow, wrenchRows } from '../../web/js/thruster-panel.js';
 import { groupOf, stepFor, valueError, valueText } from '../../web/js/parameters-view.js';
+import { askedLabel, secondsLeft, serverNowUs } from '../../web/js/pilot-handover.js';
 
 describe('status', () => {
   test('the newer of state and telemetry wins', () => {
@@ -164,5 +165,24 @@ describe('parameter page', () => {
     assert.equal(stepFor({ min: 0, max: 0.5 }), '0.001');
     assert.equal(valueText(0.1 + 0.2), '0.3');
     assert.equal(valueText(NaN), '\u2014');
+  });
+});
+
+describe('hand-over', () => {
+  test('who asked, and how long a request still waits by the server clock', () => {
+    assert.equal(askedLabel([]), '');
+    assert.equal(askedLabel(undefined), '');
+    assert.equal(askedLabel([{ name: 'olga' }]), 'olga asks to pilot');
+    assert.equal(askedLabel([{ name: 'a' }, { name: 'b' }]), 'a, b ask to pilot');
+    assert.equal(askedLabel(['a', 'b', 'c', 'd', 'e'].map((name) => ({ name }))), 'a, b, c +2 ask to pilot');
+    assert.equal(secondsLeft({ expires_utc_us: 30e6 }, 1e6), 29);
+    assert.equal(secondsLeft({ expires_utc_us: 30e6 }, 29.2e6), 1, 'a part second counts as one');
+    assert.equal(secondsLeft({ expires_utc_us: 30e6 }, 31e6), 0);
+    // The vehicle's clock from its telemetry, not the browser's (which may be off by hours).
+    const client = { telemetry: { t_utc_us: 5e6 }, lastTelemetryRxMs: 1000 };
+    assert.equal(serverNowUs(client, 1500), 5.5e6);
+    const before = Date.now() * 1000;
+    const none = serverNowUs({ telemetry: null, lastTelemetryRxMs: null }, 0);
+    assert.ok(none >= before && none <= Date.now() * 1000, 'no telemetry yet: the browser clock');
   });
 });

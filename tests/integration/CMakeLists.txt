@@ -7,7 +7,7 @@ if(NOT EXISTS ${SCORPION_NODE_MODULES}/ws)
   message(WARNING "tests/node_modules is missing: run package-scripts/setup.sh (npm ci in tests/)")
 endif()
 
-foreach(name rest ws_pilot ws_errors ws_failsafe lifecycle video thrusters parameters recording shutdown
+foreach(name rest ws_pilot ws_errors ws_failsafe lifecycle video thrusters parameters recording shutdown limits
              detections detection_log ardusub manipulators)
   add_test(NAME integration.${name}
            COMMAND ${NODE_EXECUTABLE} --test --test-reporter=spec
@@ -37,4 +37,9 @@ set_tests_properties(integration.mavlink_codec PROPERTIES LABELS integration TIM
 add_test(NAME integration.auth
          COMMAND ${NODE_EXECUTABLE} --test --test-reporter=spec ${CMAKE_CURRENT_SOURCE_DIR}/auth.test.mjs)
 set_tests_properties(integration.auth PROPERTIES LABELS integration TIMEOUT 180
+  ENVIRONMENT "SCORPIOND=$<TARGET_FILE:scorpiond>;SCORPION_CLI=$<TARGET_FILE:scorpion>;${SCORPION_TEST_ENV}")
+# The pilot's hand-over (auth off and on).
+add_test(NAME integration.pilot_handover
+         COMMAND ${NODE_EXECUTABLE} --test --test-reporter=spec ${CMAKE_CURRENT_SOURCE_DIR}/pilot_handover.test.mjs)
+set_tests_properties(integration.pilot_handover PROPERTIES LABELS integration TIMEOUT 180
   ENVIRONMENT "SCORPIOND=$<TARGET_FILE:scorpiond>;SCORPION_CLI=$<TARGET_FILE:scorpion>;${SCORPION_TEST_ENV}")

@@ -75,6 +75,7 @@ export class ConsoleClient extends EventTarget {
     this.inputTimeoutS = 0.5;
     this.state = null; // last `state` message (armed, mode, pilot, input_stale)
     this.telemetry = null; // last `telemetry` message
+    this.lease = null; // last `pilot_lease` message: holder and the requests to pilot
     this.lastError = null;
 
     this.nextCommandId = 1;
@@ -128,6 +129,16 @@ export class ConsoleClient extends EventTarget {
       this.setRole('observer');
       return ack;
     });
+  }
+
+  /** Asks the pilot for the seat; the ack carries request_id, the outcome comes as pilot_answer. */
+  requestPilot() {
+    return this.command('request_pilot', { name: this.name });
+  }
+
+  /** The pilot's answer to a request: grant (the seat goes to its sender) or deny. */
+  answerRequest(requestId, grant) {
+    return this.command(grant ? 'grant_pilot' : 'deny_pilot', { request_id: requestId });
   }
 
   arm() {
@@ -230,6 +241,7 @@ export class ConsoleClient extends EventTarget {
     this.ws = null;
     this.welcome = null;
     this.role = null;
+    this.lease = null;
     // lastTelemetryRxMs is kept: while the link is down the age keeps growing on screen.
     for (const [id, p] of this.pending) {
       clearTimeout(p.timer);
@@ -304,6 +316,12 @@ export class ConsoleClient extends EventTarget {
       case 'state':
         this.onState(msg);
         break;
+      case 'pilot_lease':
+        this.onLease(msg);
+        break;
+      case 'pilot_answer':
+        this.emit('pilot_answer', msg);
+        break;
       case 'alert':
         this.emit('alert', msg);
         break;
@@ -347,6 +365,21 @@ export class ConsoleClient extends EventTarget {
       this.setRole('observer');
     }
     this.emit('state', msg);
+  }
+
+  onLease(msg) {
+    this.lease = msg;
+    // The holder is named by session, so a hand-over is seen even between equal names.
+    const mine = this.welcome?.session;
+    const holds = mine !== undefined && msg.pilot !== null && msg.pilot?.session === mine;
+    if (holds && this.role !== 'pilot') {
+      this.wantPilot = true; // a reconnect asks for the seat it was given
+      this.setRole('pilot');
+    } else if (!holds && this.role === 'pilot') {
+      this.wantPilot = false;
+      this.setRole('observer');
+    }
+    this.emit('pilot_lease', msg);
   }
 
   onAck(msg) {

@@ -11,6 +11,7 @@ export class Controls {
     this.disarm = doc.getElementById('disarm-btn');
     this.mode = doc.getElementById('mode-select');
     this.pilotBtn = doc.getElementById('pilot-btn');
+    this.otherPilot = false; // someone else holds the lease: the button asks them
     this.status = doc.getElementById('cmd-status');
     this.modePending = false;
 
@@ -30,7 +31,14 @@ export class Controls {
     });
     this.pilotBtn.addEventListener('click', () => {
       if (client.isPilot) this.run('release pilot', () => client.releasePilot());
-      else {
+      else if (this.otherPilot) {
+        // Someone else pilots: ask them (their console shows Grant / Deny over the video).
+        this.say('asking the pilot\u2026', 'info');
+        client.requestPilot().then(
+          (ack) => this.say(ack?.message ?? 'request sent', 'ok'),
+          (err) => this.say(`request to pilot refused: ${err.message}${err.code ? ` [${err.code}]` : ''}`, 'bad'),
+        );
+      } else {
         this.say('asking for the pilot lease\u2026', 'info');
         client.takePilot();
       }
@@ -60,8 +68,9 @@ export class Controls {
     if (!this.modePending && MODES.includes(status.mode) && this.mode.value !== status.mode) {
       this.mode.value = status.mode;
     }
-    this.pilotBtn.textContent = self ? 'Release pilot' : 'Take pilot';
-    this.pilotBtn.disabled = !self && status.pilot !== null && status.pilot !== undefined;
-    this.pilotBtn.title = this.pilotBtn.disabled ? `${status.pilot.name} is piloting` : '';
+    this.otherPilot = !self && status.pilot !== null && status.pilot !== undefined;
+    this.pilotBtn.textContent = self ? 'Release pilot' : this.otherPilot ? 'Request pilot' : 'Take pilot';
+    this.pilotBtn.disabled = !this.client.isOpen;
+    this.pilotBtn.title = this.otherPilot ? `${status.pilot.name} is piloting: ask them for the seat` : '';
   }
 }

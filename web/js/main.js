@@ -13,6 +13,7 @@ import { KEY_BINDINGS, KEY_BUTTONS, KeyboardSource } from './keyboard.js';
 import { MappingEditor } from './mapping-editor.js';
 import { ParametersView } from './parameters-view.js';
 import { PilotRequest } from './pilot-request.js';
+import { HandoverView } from './pilot-handover.js';
 import { PerceptionControls } from './perception-controls.js';
 import { DepthStrip, PositionPlot, TrackHistory } from './position-plot.js';
 import { StatusView, currentStatus } from './status-view.js';
@@ -222,7 +223,18 @@ function main() {
   };
   layout.attachVideo(videoPanel, say);
   const requestBtn = document.getElementById('request-pilot');
-  if (requestBtn !== null) new PilotRequest(requestBtn, client, say);
+  if (requestBtn !== null) {
+    // Granted: this page reloads as the pilot view, keeping the other query parameters.
+    const openPilotView = () => {
+      const next = new URLSearchParams(location.search);
+      next.delete('role');
+      next.set('name', client.name);
+      location.assign(`/?${next.toString()}`);
+    };
+    new PilotRequest(requestBtn, client, say, openPilotView);
+  }
+  // Who asked to pilot (everyone) and the pilot's Grant / Deny prompt over the video.
+  new HandoverView(document, client, say);
   client.addEventListener('alert', (e) => {
     if (alertStore.add(e.detail)) alertView.render();
   });

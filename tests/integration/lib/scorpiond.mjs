@@ -104,12 +104,13 @@ export function schemaValidators() {
 
 // A WebSocket client that records every message and checks each against its schema.
 export class Client {
-  constructor(url, validators) {
+  // token: a login's session token, sent as /ws?token= (auth on).
+  constructor(url, validators, token = '') {
     this.validators = validators;
     this.messages = [];
     this.schemaErrors = [];
     this.waiters = [];
-    this.ws = new WebSocket(url.replace('http', 'ws') + '/ws');
+    this.ws = new WebSocket(url.replace('http', 'ws') + '/ws' + (token ? `?token=${token}` : ''));
     this.closed = new Promise((r) => this.ws.once('close', (code, reason) => r({ code, reason: reason.toString() })));
     this.ws.on('message', (data) => {
       const msg = JSON.parse(data.toString());

@@ -99,3 +99,24 @@ TEST(ClientMessages, KnowsTheThrustModes) {
     EXPECT_EQ(to_string(sm->mode), mode);
   }
 }
+
+TEST(ClientMessages, ParsesTheHandOverMessagesAndNamesTheirFields) {
+  const auto req = parse_client_message(R"({"type":"request_pilot","id":3,"name":"olga"})");
+  ASSERT_NE(std::get_if<RequestPilotMsg>(&req), nullptr);
+  EXPECT_EQ(std::get<RequestPilotMsg>(req).id, 3);
+  const auto grant = parse_client_message(R"({"type":"grant_pilot","id":4,"request_id":12})");
+  ASSERT_NE(std::get_if<AnswerPilotMsg>(&grant), nullptr);
+  EXPECT_TRUE(std::get<AnswerPilotMsg>(grant).grant);
+  EXPECT_EQ(std::get<AnswerPilotMsg>(grant).request_id, 12U);
+  const auto deny = parse_client_message(R"({"type":"deny_pilot","request_id":1})");
+  ASSERT_NE(std::get_if<AnswerPilotMsg>(&deny), nullptr);
+  EXPECT_FALSE(std::get<AnswerPilotMsg>(deny).grant);
+  const auto missing = error_of(R"({"type":"grant_pilot"})");
+  EXPECT_EQ(missing.code, "missing_field");
+  EXPECT_EQ(missing.field, "request_id");
+  EXPECT_NE(missing.message.find("pilot_lease"), std::string::npos) << "says where ids are";
+  EXPECT_EQ(error_of(R"({"type":"deny_pilot","request_id":"7"})").code, "bad_type");
+  EXPECT_EQ(error_of(R"({"type":"deny_pilot","request_id":0})").code, "out_of_range");
+  EXPECT_EQ(error_of(R"({"type":"request_pilot","name":5})").field, "name");
+  EXPECT_NE(error_of(R"({"type":"teleport"})").message.find("request_pilot"), std::string::npos);
+}
