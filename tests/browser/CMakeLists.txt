@@ -47,6 +47,9 @@ if(SCORPION_BROWSER_TESTS)
   add_test(NAME browser.handover COMMAND ${SCORPION_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/handover.test.mjs)
   set_tests_properties(browser.handover PROPERTIES LABELS browser TIMEOUT 180 RESOURCE_LOCK chromium
     ENVIRONMENT "SCORPIOND=$<TARGET_FILE:scorpiond>;SCORPION_ARTIFACTS=${CMAKE_BINARY_DIR}/artifacts")
+  add_test(NAME browser.login COMMAND ${SCORPION_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/login.test.mjs)
+  set_tests_properties(browser.login PROPERTIES LABELS browser TIMEOUT 180 RESOURCE_LOCK chromium
+    ENVIRONMENT "SCORPIOND=$<TARGET_FILE:scorpiond>;SCORPION_ARTIFACTS=${CMAKE_BINARY_DIR}/artifacts")
   # WebRTC: in a loopback-only network namespace (unshare -n as root, -rn otherwise).
   add_test(NAME browser.webrtc
            COMMAND ${SCORPION_NODE} --test --test-reporter=spec ${CMAKE_CURRENT_SOURCE_DIR}/webrtc.test.mjs)
