@@ -1,5 +1,7 @@
 #include "server/PilotHandover.hpp"
 
+#include <vector>
+
 #include "proto/ServerMessages.hpp"
 #include "server/VehicleGateway.hpp"
 #include "server/WsHub.hpp"
@@ -128,6 +130,19 @@ void PilotHandover::tick() {
     changed = true;
   }
   const auto& lease = gateway_.lease();
+  // A requester that took the lease some other way (a pilot hello, POST /pilot) waits no more.
+  std::vector<std::uint64_t> seated;
+  for (const auto& r : requests_.pending()) {
+    if (r.session != 0 ? lease.held_by_session(r.session) : !lease.check_token(r.token)) {
+      seated.push_back(r.id);
+    }
+  }
+  for (const auto id : seated) {
+    if (auto r = requests_.close(id, RequestOutcome::kGranted, "you took the lease")) {
+      tell(*r, RequestOutcome::kGranted, "you took the lease");
+      changed = true;
+    }
+  }
   if (!requests_.empty()) {
     const auto oldest = requests_.pending().front().id;
     if (!lease.held()) {
