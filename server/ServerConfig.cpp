@@ -126,6 +126,19 @@ const std::vector<Key>& keys() {
           "server", "ws_idle_timeout_s", "number", 0.5, 60,
           "a WebSocket client that answers no ping for this long is disconnected",
           [](auto& c) -> auto& { return c.ws_idle_timeout_s; }),
+      bound(
+          "server", "ws_rate_limit", "number", 1, 10000,
+          "messages a second one WebSocket client may send (a token bucket; input at 50 Hz "
+          "needs 50); more are refused with rate_limited and the socket stays open",
+          [](auto& c) -> auto& { return c.ws_rate_limit; }),
+      bound(
+          "server", "ws_rate_burst", "number", 1, 100000,
+          "messages a WebSocket client may send at once above ws_rate_limit (the bucket's size)",
+          [](auto& c) -> auto& { return c.ws_rate_burst; }),
+      bound(
+          "server", "max_clients", "integer", 1, 10000,
+          "WebSocket clients at once (pilot and observers); one more is refused with HTTP 503",
+          [](auto& c) -> auto& { return c.max_clients; }),
       enum_key(
           "server", "backend", vehicle::backend::kBackendNames,
           "vehicle backend: sim (the built-in simulator), ardusub (a Pixhawk running ArduSub "
@@ -281,6 +294,11 @@ const std::vector<Key>& keys() {
           "recording", "dir", "string", 0, 0,
           "folder the vehicle records video into (created when missing)",
           [](auto& c) -> auto& { return c.recording_dir; }),
+      bound(
+          "calibration", "dir", "string", 0, 0,
+          "folder of the cameras' calibration files, <camera id>.yml (scorpion calibrate); "
+          "GET /api/v1/cameras publishes a camera's file once it exists; empty = none",
+          [](auto& c) -> auto& { return c.calibration_dir; }),
       bound(
           "sim", "seed", "integer", 0, 9.007199254740991e15, "simulator random seed (sensor noise)",
           [](auto& c) -> auto& { return c.sim.seed; }),

@@ -30,10 +30,17 @@ struct ServerConfig {
   std::size_t ws_backlog_messages =
       256;  // reliable messages queued for one client before it is cut
   std::size_t ws_backlog_bytes = 1 << 20;
+  // Per /ws client: messages a second (a token bucket) and the burst above it; past them a
+  // message is refused with rate_limited and the socket stays open.
+  double ws_rate_limit = 200;
+  double ws_rate_burst = 400;
+  int max_clients = 64;  // open /ws sessions; one more upgrade is refused with 503
   // WebRTC and recording (server/webrtc, server/recording)
   std::string webrtc_ice_addresses;          // comma-separated; empty = every up interface
   std::string webrtc_ice_loopback = "auto";  // auto: 127.0.0.1 only when nothing else; always
   std::string recording_dir = "recordings";
+  // The cameras' calibration files, <id>.yml (scorpion calibrate); empty = none used.
+  std::string calibration_dir = "calibration";
   std::string webrtc_test_camera;  // id of an extra test-pattern camera (benches, tests)
   // The `mavlink` section: the Pixhawk's link and scorpiond as its ground station (used when
   // backend is ardusub).

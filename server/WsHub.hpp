@@ -13,6 +13,7 @@
 namespace scorpion::server {
 
 class WsSession;
+class PilotHandover;
 namespace manipulator {
 class ManipulatorService;
 }
@@ -34,6 +35,8 @@ class WsHub {
   void join(const std::shared_ptr<WsSession>& s);
   void leave(std::uint64_t id);
   void broadcast(const nlohmann::json& msg);
+  // One session's reliable message (nothing if it has gone).
+  void send_to(std::uint64_t id, const nlohmann::json& msg);
   // A camera's detections: a slow client gets the newest, never a backlog (nor a cut).
   void broadcast_detections(const std::string& camera, const nlohmann::json& msg);
   // The current state message (armed, mode, pilot, link), sent to all or to one.
@@ -54,6 +57,9 @@ class WsHub {
   [[nodiscard]] bool tether_down() const { return tether_down_; }
   [[nodiscard]] const std::string& tether_reason() const { return tether_reason_; }
   void set_delay(std::chrono::milliseconds d) { delay_ = d; }
+  // The pilot hand-over: every change of pilot also goes out as `pilot_lease`.
+  void set_handover(PilotHandover* h) { handover_ = h; }
+  [[nodiscard]] PilotHandover* handover() const { return handover_; }
 
  private:
   void tick();
@@ -74,6 +80,7 @@ class WsHub {
   bool tether_down_ = false;
   std::string tether_reason_;
   std::chrono::milliseconds delay_{0};
+  PilotHandover* handover_ = nullptr;
 };
 
 }  // namespace scorpion::server
