@@ -85,7 +85,8 @@ Level AlertSupervisor::level(std::string_view code) const {
   for (int i = 0; i < core::kMaxThrusters; ++i) {
     char c[32];
     std::snprintf(c, sizeof c, "thruster_%d", i);
-    if (code == c) return levels_[static_cast<std::size_t>(kThruster0 + i)];
+    const int rule = kThruster0 + i;
+    if (code == c) return levels_[static_cast<std::size_t>(rule)];
   }
   return Level::kNone;
 }
@@ -276,7 +277,8 @@ void AlertSupervisor::thrusters(const SupervisorInput& in, std::int64_t now_ns) 
   for (int i = 0; i < n; ++i) {
     const auto k = static_cast<std::size_t>(i);
     const double cmd = (*in.thrust_cmd_n)[k];
-    const Level now = levels_[static_cast<std::size_t>(kThruster0 + i)];
+    const int rule = kThruster0 + i;
+    const Level now = levels_[static_cast<std::size_t>(rule)];
     // Only a thruster asked for real thrust can be judged; the verdict stands until then.
     if (!in.armed || std::abs(cmd) < t_.thruster_min_command_n) {
       thruster_pending_[k] = now;
@@ -298,7 +300,7 @@ void AlertSupervisor::thrusters(const SupervisorInput& in, std::int64_t now_ns) 
     if (seen == now || seconds(now_ns - thruster_bad_since_ns_[k]) < t_.thruster_hold_s) continue;
     char code[32];
     std::snprintf(code, sizeof code, "thruster_%d", i);
-    report(kThruster0 + i, seen, code,
+    report(rule, seen, code,
            seen == Level::kCritical ? "thruster %d delivers no thrust (%.0f %% of %.0f N asked): "
                                       "disable it in the thruster panel so the others re-plan"
            : seen == Level::kWarning
