@@ -15,8 +15,9 @@
 namespace scorpion::server::alerts {
 
 // The alerts as every console sees them: the history (newest last, bounded), the conditions in
-// force by code (the supervisor's; one-off events are history only), which of them wait for the pilot's acknowledgement, and when an
-// unacknowledged critical one is due to be announced again. Pure: times are passed in.
+// force by code (the supervisor's; one-off events are history only), which of them wait for the
+// pilot's acknowledgement, and when an unacknowledged critical one is due to be announced again.
+// Pure: times are passed in.
 //   raised (critical) -> announced, repeated every repeat_s until acknowledged;
 //   acknowledged -> silent, still in force until its condition clears;
 //   cleared -> out of force (the history keeps both).
