@@ -27,7 +27,8 @@ std::vector<cv::Point2f> ChessboardCalibrator::find_corners(const cv::Mat& image
   double nearest = 1e9;
   for (int r = 0; r < board_.inner_rows; ++r) {
     for (int c = 0; c < board_.inner_cols; ++c) {
-      const auto i = static_cast<std::size_t>(r * board_.inner_cols + c);
+      const int index = r * board_.inner_cols + c;
+      const auto i = static_cast<std::size_t>(index);
       if (c + 1 < board_.inner_cols)
         nearest = std::min(nearest, cv::norm(corners[i] - corners[i + 1]));
       if (r + 1 < board_.inner_rows) {

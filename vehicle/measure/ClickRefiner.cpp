@@ -95,7 +95,8 @@ ClickRefiner::Refined ClickRefiner::refine(const cv::Mat& image, cv::Point2d cli
   std::vector<double> along(static_cast<std::size_t>(2 * r + 1));
   for (int s = -r; s <= r; ++s) {
     const double v = sample(mag, cx + s * nx, cy + s * ny);
-    along[static_cast<std::size_t>(s + r)] = v;
+    const int k = s + r;
+    along[static_cast<std::size_t>(k)] = v;
     if (v > best_v) {
       best_v = v;
       best = s;
@@ -103,9 +104,11 @@ ClickRefiner::Refined ClickRefiner::refine(const cv::Mat& image, cv::Point2d cli
   }
   double offset = best;
   if (best > -r && best < r) {
-    const double a = along[static_cast<std::size_t>(best + r - 1)];
-    const double b = along[static_cast<std::size_t>(best + r)];
-    const double c = along[static_cast<std::size_t>(best + r + 1)];
+    // The samples either side of the peak; |best| < r, so the indices are in range.
+    const auto at = [&along](int k) { return along[static_cast<std::size_t>(k)]; };
+    const double a = at(best + r - 1);
+    const double b = at(best + r);
+    const double c = at(best + r + 1);
     const double denom = a - 2 * b + c;
     if (denom < 0) offset += 0.5 * (a - c) / denom;
   }
