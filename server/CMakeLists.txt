@@ -49,8 +49,11 @@ add_library(scorpion_server STATIC
   faults/FaultService.cpp)
 target_include_directories(scorpion_server PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(scorpion_server PUBLIC BOOST_ASIO_SEPARATE_COMPILATION
-                           BOOST_BEAST_SEPARATE_COMPILATION BOOST_ASIO_NO_DEPRECATED
-                           PRIVATE SCORPION_WEB_ROOT="${PROJECT_SOURCE_DIR}/web")
+                           BOOST_BEAST_SEPARATE_COMPILATION BOOST_ASIO_NO_DEPRECATED)
+# The web root's absolute path only on the one file that uses it, so that every other file of
+# the server compiles to the same ccache key in any checkout (worktrees, clean clones).
+set_source_files_properties(Server.cpp PROPERTIES COMPILE_DEFINITIONS
+                            SCORPION_WEB_ROOT="${PROJECT_SOURCE_DIR}/web")
 target_link_libraries(scorpion_server PUBLIC scorpion_proto scorpion_media scorpion_perception scorpion_vehicle Boost::headers
                       PRIVATE scorpion_warnings)
 
