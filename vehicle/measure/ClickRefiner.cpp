@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include <opencv2/imgproc.hpp>
 
@@ -16,6 +17,40 @@ double sample(const cv::Mat& f, double x, double y) {
   const auto at = [&](int r, int c) { return static_cast<double>(f.at<float>(r, c)); };
   return (1 - ax) * (1 - ay) * at(iy, ix) + ax * (1 - ay) * at(iy, ix + 1) +
          (1 - ax) * ay * at(iy + 1, ix) + ax * ay * at(iy + 1, ix + 1);
+}
+
+// The image as one channel whose contrast around the click is the colours' own: the BGR
+// values of the neighbourhood projected on their main axis of variation, spread over 0..255.
+// A coloured marker on a ground of the same brightness (teal on green gravel) has little
+// contrast in luminance and much along that axis. Outside the neighbourhood, luminance.
+cv::Mat contrast_channel(const cv::Mat& bgr, cv::Point2d click) {
+  cv::Mat grey;
+  cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
+  constexpr int kHalf = 32;
+  const cv::Rect win = cv::Rect(static_cast<int>(click.x) - kHalf,
+                                static_cast<int>(click.y) - kHalf, 2 * kHalf + 1, 2 * kHalf + 1) &
+                       cv::Rect(0, 0, bgr.cols, bgr.rows);
+  if (win.area() < 25) return grey;
+  cv::Mat samples;
+  bgr(win).clone().reshape(1, win.area()).convertTo(samples, CV_64F);
+  cv::Mat covar, mean;
+  cv::calcCovarMatrix(samples, covar, mean, cv::COVAR_NORMAL | cv::COVAR_ROWS | cv::COVAR_SCALE);
+  cv::Mat values, vectors;
+  cv::eigen(covar, values, vectors);
+  const double spread = std::sqrt(std::max(values.at<double>(0), 0.0));
+  if (spread < 1.0) return grey;  // flat: luminance is as good
+  const double gain = 127.0 / (3 * spread);
+  for (int y = win.y; y < win.y + win.height; ++y) {
+    for (int x = win.x; x < win.x + win.width; ++x) {
+      const cv::Vec3b& c = bgr.at<cv::Vec3b>(y, x);
+      double p = 0;
+      for (int k = 0; k < 3; ++k) {
+        p += vectors.at<double>(0, k) * (c[k] - mean.at<double>(0, k));
+      }
+      grey.at<std::uint8_t>(y, x) = cv::saturate_cast<std::uint8_t>(128 + gain * p);
+    }
+  }
+  return grey;
 }
 }  // namespace
 
@@ -35,7 +70,7 @@ ClickRefiner::Refined ClickRefiner::refine(const cv::Mat& image, cv::Point2d cli
   if (r < 3) return out;
   cv::Mat grey;
   if (image.channels() == 3) {
-    cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
+    grey = contrast_channel(image, click);
   } else {
     grey = image;
   }
@@ -75,8 +110,17 @@ ClickRefiner::Refined ClickRefiner::refine(const cv::Mat& image, cv::Point2d cli
         pts[0].y < grey.rows - narrow - 3) {
       cv::cornerSubPix(grey, pts, cv::Size(narrow, narrow), cv::Size(-1, -1), stop);
     }
-    const cv::Point2d p(pts[0].x, pts[0].y);
-    if (std::hypot(p.x - click.x, p.y - click.y) <= r) {
+    cv::Point2d p(pts[0].x, pts[0].y);
+    const bool found = std::hypot(p.x - click.x, p.y - click.y) <= r;
+    if (!found) p = click;
+    // The corner of one straight-edged wedge (a marker's, a plate's): its edges' lines meet
+    // more precisely than cornerSubPix's, whose window sees the ground's texture too.
+    if (const auto wedge = wedge_.fit(grey, p, 3.0);
+        wedge && std::hypot(wedge->point.x - click.x, wedge->point.y - click.y) <= r) {
+      out.point = wedge->point;
+      out.kind = Kind::kCorner;
+      out.sigma_px = wedge->sigma_px;
+    } else if (found) {
       out.point = p;
       out.kind = Kind::kCorner;
       out.sigma_px = 0.25;

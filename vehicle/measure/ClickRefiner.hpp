@@ -2,13 +2,16 @@
 
 #include <opencv2/core.hpp>
 
+#include "vehicle/measure/WedgeCornerFitter.hpp"
+
 namespace scorpion::vehicle::measure {
 
 // Where an operator's click on a corner or an edge really is, to a fraction of a pixel: a
 // click lands a pixel or two off (a finger on a tablet, a mouse on a moving picture), so the
 // image is asked. A corner (two strong gradient directions) is refined with OpenCV's
-// cornerSubPix; an edge (one) moves the click across the edge onto its gradient peak (parabolic
-// interpolation) and leaves it where it was along the edge; flat image keeps the click.
+// cornerSubPix, and where it is one wedge (a marker's corner) by the lines of its two edges
+// (WedgeCornerFitter); an edge (one) moves the click across the edge onto its gradient peak
+// (parabolic interpolation) and leaves it where it was along the edge; flat image keeps the click.
 class ClickRefiner {
  public:
   enum class Kind { kCorner, kEdge, kNone };
@@ -30,6 +33,7 @@ class ClickRefiner {
  private:
   int radius_;
   double click_sigma_;
+  WedgeCornerFitter wedge_;
 };
 
 }  // namespace scorpion::vehicle::measure

@@ -1,6 +1,8 @@
 #include "vehicle/sim/render/DecalTexture.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
@@ -35,11 +37,26 @@ cv::Point to_px(double x_m, double y_m, int cols, int rows) {
   return {static_cast<int>(std::lround(u * 16)), static_cast<int>(std::lround(v * 16))};
 }
 
-void fill_rect(cv::Mat& img, double x0, double y0, double x1, double y1, const cv::Scalar& v) {
-  const std::vector<cv::Point> poly{
-      to_px(x0, y0, img.cols, img.rows), to_px(x1, y0, img.cols, img.rows),
-      to_px(x1, y1, img.cols, img.rows), to_px(x0, y1, img.cols, img.rows)};
-  cv::fillPoly(img, std::vector<std::vector<cv::Point>>{poly}, v, cv::LINE_AA, 4);
+// An axis-aligned rectangle (local metres) into a coverage mask, each texel given its exact
+// share of the rectangle (cv::fillPoly's anti-aliasing put edges up to half a texel off, a
+// millimetre: 0.7 % of a 0.30 m marker's side). Where rectangles overlap the larger share wins.
+void fill_rect(cv::Mat& img, double x0, double y0, double x1, double y1) {
+  constexpr double t = DecalTexture::kTexelM;
+  // Texel c spans [(c - cols / 2) t, (c + 1 - cols / 2) t] (its centre as in to_px).
+  const auto share = [](double lo, double hi, double a, double b) {
+    return std::clamp((std::min(hi, b) - std::max(lo, a)) / t, 0.0, 1.0);
+  };
+  for (int r = 0; r < img.rows; ++r) {
+    const double ylo = (r - img.rows * 0.5) * t;
+    const double sy = share(ylo, ylo + t, y0, y1);
+    if (sy <= 0) continue;
+    for (int c = 0; c < img.cols; ++c) {
+      const double xlo = (c - img.cols * 0.5) * t;
+      const double a = share(xlo, xlo + t, x0, x1) * sy;
+      auto& px = img.at<std::uint8_t>(r, c);
+      px = std::max(px, static_cast<std::uint8_t>(std::lround(a * 255)));
+    }
+  }
 }
 }  // namespace
 
@@ -56,18 +73,18 @@ DecalTexture DecalTexture::from_marker(const Marker& m) {
   cv::Mat colour(d.rows_, d.cols_, CV_32FC3, scalar(m.colour));
   switch (m.shape) {
     case MarkerShape::kSquare:
-      fill_rect(mask, -s / 2, -s / 2, s / 2, s / 2, cv::Scalar(255));
+      fill_rect(mask, -s / 2, -s / 2, s / 2, s / 2);
       break;
     case MarkerShape::kCircle:
       cv::circle(mask, to_px(0, 0, d.cols_, d.rows_), static_cast<int>(s / 2 / kTexelM * 16),
                  cv::Scalar(255), cv::FILLED, cv::LINE_AA, 4);
       break;
     case MarkerShape::kT: {
-      fill_rect(mask, -s / 2, -s / 2, s / 2, s / 2, cv::Scalar(255));
+      fill_rect(mask, -s / 2, -s / 2, s / 2, s / 2);
       colour.setTo(scalar(m.background));
       cv::Mat t_mask = cv::Mat::zeros(d.rows_, d.cols_, CV_8U);
-      fill_rect(t_mask, 0.12 * s, -0.36 * s, 0.36 * s, 0.36 * s, cv::Scalar(255));   // bar
-      fill_rect(t_mask, -0.38 * s, -0.10 * s, 0.13 * s, 0.10 * s, cv::Scalar(255));  // stem
+      fill_rect(t_mask, 0.12 * s, -0.36 * s, 0.36 * s, 0.36 * s);   // bar
+      fill_rect(t_mask, -0.38 * s, -0.10 * s, 0.13 * s, 0.10 * s);  // stem
       for (int r = 0; r < d.rows_; ++r) {
         for (int c = 0; c < d.cols_; ++c) {
           const float a = t_mask.at<std::uint8_t>(r, c) / 255.0f;
@@ -87,7 +104,7 @@ DecalTexture DecalTexture::from_marker(const Marker& m) {
 DecalTexture DecalTexture::from_panel(const CrackedPanel& p, std::uint64_t seed) {
   DecalTexture d(p.length_m, p.width_m);
   cv::Mat mask = cv::Mat::zeros(d.rows_, d.cols_, CV_8U);
-  fill_rect(mask, -p.length_m / 2, -p.width_m / 2, p.length_m / 2, p.width_m / 2, cv::Scalar(255));
+  fill_rect(mask, -p.length_m / 2, -p.width_m / 2, p.length_m / 2, p.width_m / 2);
   // Concrete: aggregate speckles and a mottled surface, darker arrises along the edges.
   SplitMix rng(seed);
   cv::Mat grain(d.rows_ / 8 + 2, d.cols_ / 8 + 2, CV_32F);
@@ -134,7 +151,7 @@ DecalTexture DecalTexture::from_chessboard(const Chessboard& b) {
   DecalTexture d(b.length_m(), b.width_m());
   cv::Mat mask = cv::Mat::zeros(d.rows_, d.cols_, CV_8U);
   const double l = b.length_m() / 2, w = b.width_m() / 2;
-  fill_rect(mask, -l, -w, l, w, cv::Scalar(255));
+  fill_rect(mask, -l, -w, l, w);
   // Each texel's share of black, exact (the printed squares' edges are where the truth says,
   // to the precision of a float): the checker is separable, so the share is that of the
   // texel's x extent in even columns times its y extent in even rows, plus odd times odd.

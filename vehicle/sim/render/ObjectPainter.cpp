@@ -86,9 +86,55 @@ void ObjectPainter::decal(FrameTarget& f, const DecalTexture& tex, const Eigen::
       const double t = h / d.z();
       const double range = t * static_cast<double>(f.ray_norm[i]);
       if (range > static_cast<double>(f.depth[i]) + 1e-3) continue;
-      const double dn = c.x() + t * d.x() - centre_ne.x(), de = c.y() + t * d.y() - centre_ne.y();
-      float alb[3];
-      const float alpha = tex.sample(cy * dn + sy * de, -sy * dn + cy * de, alb);
+      // The decal's local coordinates where pixel j's ray meets the plane.
+      const auto local = [&](int j, Eigen::Vector2d& out) {
+        const Eigen::Vector3d dj = f.direction(j);
+        if (dj.z() <= 1e-9) return false;
+        const double tj = h / dj.z();
+        const double dn = c.x() + tj * dj.x() - centre_ne.x();
+        const double de = c.y() + tj * dj.y() - centre_ne.y();
+        out = {cy * dn + sy * de, -sy * dn + cy * de};
+        return true;
+      };
+      Eigen::Vector2d at, next_u, next_v;
+      local(i, at);
+      // The pixel's footprint on the plane (to the next pixel across and down).
+      const bool right = u + 1 < w, down = v + 1 < f.k->height;
+      if (!local(right ? i + 1 : i - 1, next_u) || !local(down ? i + w : i - w, next_v)) continue;
+      const Eigen::Vector2d step_u = right ? next_u - at : at - next_u;
+      const Eigen::Vector2d step_v = down ? next_v - at : at - next_v;
+      float alb[3] = {0, 0, 0};
+      float alpha = tex.sample(at.x(), at.y(), alb);
+      // A camera's pixel integrates the light over its area; one ray per pixel draws a
+      // decal's outline as stairs whose steps fall where the pixel grid does, not where the
+      // edge is (a corner then lands up to half a pixel off, 2 % of a 25 px length). Where the
+      // outline runs through the pixel's footprint (its corners' coverage differs from its
+      // centre's), the pixel is the mean of 4 x 4 samples over it. The texture inside (the
+      // chessboard's squares, the panel's cracks) is still one sample per pixel: the crack
+      // detector's figures in docs/benchmarks.md are on that.
+      bool uniform = true;
+      for (const double su : {-0.5, 0.5}) {
+        for (const double sv : {-0.5, 0.5}) {
+          const Eigen::Vector2d q = at + su * step_u + sv * step_v;
+          float corner[3] = {0, 0, 0};
+          uniform = uniform && std::abs(tex.sample(q.x(), q.y(), corner) - alpha) < 0.02f;
+        }
+      }
+      if (!uniform) {
+        float sum[3] = {0, 0, 0};
+        float sum_a = 0;
+        for (int a = 0; a < 4; ++a) {
+          for (int b = 0; b < 4; ++b) {
+            const Eigen::Vector2d q =
+                at + ((a + 0.5) / 4 - 0.5) * step_u + ((b + 0.5) / 4 - 0.5) * step_v;
+            float one[3] = {0, 0, 0};
+            sum_a += tex.sample(q.x(), q.y(), one);
+            for (int ch = 0; ch < 3; ++ch) sum[ch] += one[ch];
+          }
+        }
+        alpha = sum_a / 16;
+        for (int ch = 0; ch < 3; ++ch) alb[ch] = sum[ch] / 16;
+      }
       if (alpha <= 1e-3f) continue;
       float j[3];
       for (int ch = 0; ch < 3; ++ch) {
