@@ -1,4 +1,5 @@
 # scorpion_measure: the underwater caliper, pure (undistorted clicks refined to sub-pixel, the
 # scale from a reference of known length, lengths with their expected error).
-add_library(scorpion_measure STATIC Caliper.cpp ClickRefiner.cpp WedgeCornerFitter.cpp)
+add_library(scorpion_measure STATIC Caliper.cpp ClickRefiner.cpp WedgeCornerFitter.cpp
+                                     FrameMeasurer.cpp)
 target_link_libraries(scorpion_measure PUBLIC scorpion_image PRIVATE scorpion_warnings)
