@@ -15,8 +15,9 @@ std::string px(const Eigen::Vector2d& p) {
 }
 }  // namespace
 
-FrameMeasurer::FrameMeasurer(image::CameraIntrinsics k, double max_tilt_deg, double click_sigma_px)
-    : k_(std::move(k)),
+FrameMeasurer::FrameMeasurer(const image::CameraIntrinsics& k, double max_tilt_deg,
+                             double click_sigma_px)
+    : k_(k),
       max_tilt_deg_(max_tilt_deg),
       click_sigma_(click_sigma_px),
       refiner_(6, click_sigma_px) {}

@@ -42,7 +42,7 @@ using PointPair = std::pair<Eigen::Vector2d, Eigen::Vector2d>;
 // ratio (the intrinsics are scaled to it).
 class FrameMeasurer {
  public:
-  explicit FrameMeasurer(image::CameraIntrinsics k, double max_tilt_deg = 10,
+  explicit FrameMeasurer(const image::CameraIntrinsics& k, double max_tilt_deg = 10,
                          double click_sigma_px = 1.0);
 
   // Throws std::invalid_argument naming the field ("image", "reference", "reference_length_m",

@@ -93,9 +93,8 @@ bool fit_edge(const cv::Mat& f, cv::Point2d p, cv::Point2d dir, double reach, Li
     // The two sides' levels close to the edge (3 +- 0.5 px either side of the profile's
     // middle): the ground's texture further out would move the half-way level.
     const auto level = [&prof](int from) {
-      return (prof[static_cast<std::size_t>(from)] + prof[static_cast<std::size_t>(from + 1)] +
-              prof[static_cast<std::size_t>(from + 2)]) /
-             3;
+      const auto i = static_cast<std::size_t>(from);
+      return (prof[i] + prof[i + 1] + prof[i + 2]) / 3;
     };
     const double lo = level(kSamples / 2 - 7), hi = level(kSamples / 2 + 5);
     const double contrast = hi - lo;
@@ -107,11 +106,12 @@ bool fit_edge(const cv::Mat& f, cv::Point2d p, cv::Point2d dir, double reach, Li
     // The crossing of the mid level nearest the profile's middle.
     double best = 1e9;
     for (int i = 0; i + 1 < kSamples; ++i) {
-      const double a = prof[static_cast<std::size_t>(i)] - mid;
-      const double b = prof[static_cast<std::size_t>(i + 1)] - mid;
+      const auto at = static_cast<std::size_t>(i);
+      const double a = prof[at] - mid;
+      const double b = prof[at + 1] - mid;
       if ((a <= 0) == (b <= 0) || a == b) continue;
-      const double at = -kProfileHalfPx + (i + a / (a - b)) * kProfileStepPx;
-      if (std::abs(at) < std::abs(best)) best = at;
+      const double cross = -kProfileHalfPx + (i + a / (a - b)) * kProfileStepPx;
+      if (std::abs(cross) < std::abs(best)) best = cross;
     }
     if (std::abs(best) <= 2) pts.push_back(q + best * n);
   }
