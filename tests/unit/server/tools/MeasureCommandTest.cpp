@@ -10,6 +10,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "tests/unit/server/tools/CliRun.hpp"
+#include "tests/unit/vehicle/measure/SquareMarker.hpp"
 #include "vehicle/calibration/CalibrationFile.hpp"
 #include "vehicle/sim/render/CameraMount.hpp"
 #include "vehicle/sim/render/PreparedScene.hpp"
@@ -21,17 +22,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-render::Marker square(int id, double north, double east, double size, double yaw) {
-  render::Marker m;
-  m.id = id;
-  m.cls = "marker_square";
-  m.shape = render::MarkerShape::kSquare;
-  m.centre_ne = {north, east};
-  m.size_m = size;
-  m.yaw_rad = yaw;
-  m.colour = {0.75, 0.70, 0.10};
-  return m;
-}
+using scorpion::vehicle::measure::testing::square_marker;
 
 // The picture's pixel of a marker's corner (+x, +y in its own frame, then turned).
 struct Rendered {
@@ -40,8 +31,8 @@ struct Rendered {
 };
 
 Rendered render_scene(const fs::path& dir) {
-  const render::Marker ref = square(1, 0.0, 0.0, 0.30, 0.2);
-  const render::Marker target = square(2, 0.45, -0.6, 0.40, 0.1);
+  const render::Marker ref = square_marker(1, 0.0, 0.0, 0.30, 0.2);
+  const render::Marker target = square_marker(2, 0.45, -0.6, 0.40, 0.1);
   render::Scene scene;
   scene.seabed_depth_m = 5.0;
   scene.water.turbidity = 0.5;

@@ -14,6 +14,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "tests/unit/vehicle/measure/SquareMarker.hpp"
 #include "vehicle/measure/Caliper.hpp"
 #include "vehicle/measure/ClickRefiner.hpp"
 #include "vehicle/sim/render/CameraMount.hpp"
@@ -28,15 +29,7 @@ namespace render = sim::render;
 constexpr double kSeabed = 5.0;
 
 render::Marker square(int id, double north, double east, double size, double yaw) {
-  render::Marker m;
-  m.id = id;
-  m.cls = "marker_square";
-  m.shape = render::MarkerShape::kSquare;
-  m.centre_ne = {north, east};
-  m.size_m = size;
-  m.yaw_rad = yaw;
-  m.colour = {0.75, 0.70, 0.10};  // a light plate on the darker gravel
-  return m;
+  return testing::square_marker(id, north, east, size, yaw);
 }
 
 // The corners of a square marker in the world, in order around it.
