@@ -1,3 +1,3 @@
 scorpion_add_unit_test(measure CaliperTest.cpp ClickRefinerTest.cpp MeasureRenderTest.cpp
-                       WedgeCornerFitterTest.cpp)
+                       WedgeCornerFitterTest.cpp FrameMeasurerTest.cpp)
 target_link_libraries(unit_measure PRIVATE scorpion_measure scorpion_sim_render)
