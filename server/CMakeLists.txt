@@ -28,6 +28,8 @@ add_library(scorpion_server STATIC
   video/CameraCalibration.cpp
   video/CameraFeed.cpp
   video/CameraJson.cpp
+  video/MeasureRequest.cpp
+  video/MeasurementJson.cpp
   video/MjpegSession.cpp
   video/VideoService.cpp
   recording/ByteRange.cpp
@@ -63,7 +65,7 @@ target_link_libraries(scorpion_server PUBLIC PkgConfig::SODIUM)
 
 # Track ids and per-class counts on every camera's detections (PerceptionService).
 target_link_libraries(scorpion_server PUBLIC scorpion_perception_tracking)
-target_link_libraries(scorpion_server PUBLIC scorpion_calibration)
+target_link_libraries(scorpion_server PUBLIC scorpion_calibration scorpion_measure)
 
 add_executable(scorpiond main.cpp)
 target_link_libraries(scorpiond PRIVATE scorpion_server scorpion_warnings)

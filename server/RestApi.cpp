@@ -332,6 +332,7 @@ const std::vector<RestApi::Route>& RestApi::routes() {
       {"GET", "/api/v1/cameras"},
       {"GET", "/api/v1/cameras/{id}"},
       {"GET", "/api/v1/cameras/{id}/stats"},
+      {"POST", "/api/v1/measure"},
       // Video out (server/webrtc, server/recording): answered in their own block of handle().
       {"GET", "/api/v1/webrtc"},
       {"GET", "/api/v1/recordings"},
@@ -419,6 +420,17 @@ void RestApi::handle(const Request& req, Respond respond) {
       respond(json_response(req, http::status::ok, json{{"cameras", json::array()}}.dump()));
     } else {
       video_->handle_rest(req, path, std::move(respond));
+    }
+    return;
+  }
+
+  if (route == "POST /measure") {
+    if (video_ == nullptr) {
+      respond(error_response(
+          req, http::status::not_found,
+          {"camera_not_found", "this server has no cameras to measure on", "camera"}));
+    } else {
+      video_->measure(req, std::move(respond));
     }
     return;
   }

@@ -16,13 +16,14 @@ struct RouteRule {
 
 // First match wins; a route not listed needs kRead for GET and kCommand otherwise, so a route
 // added later is never open by accident.
-constexpr std::array<RouteRule, 26> kRoutes{{
+constexpr std::array<RouteRule, 27> kRoutes{{
     {"POST", "/api/v1/login", Permission::kPublic},
     {"POST", "/api/v1/logout", Permission::kPublic},
     {"GET", "/api/v1/auth", Permission::kPublic},
     {"POST", "/api/v1/setup", Permission::kPublic},
     {"GET", "/api/v1/openapi.json", Permission::kPublic},
     {"POST", "/api/v1/allocation/solve", Permission::kRead},        // a dry run moves nothing
+    {"POST", "/api/v1/measure", Permission::kRead},                 // reads a frame, moves nothing
     {"DELETE", "/api/v1/recordings/active", Permission::kCommand},  // stops, deletes nothing
     {"DELETE", "/api/v1/recordings/{name}", Permission::kDestructive},
     {"DELETE", "/api/v1/logs/{name}", Permission::kDestructive},

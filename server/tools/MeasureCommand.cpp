@@ -10,6 +10,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "server/tools/CliArgs.hpp"
+#include "server/video/MeasurementJson.hpp"
 #include "vehicle/calibration/CalibrationFile.hpp"
 #include "vehicle/measure/FrameMeasurer.hpp"
 
@@ -44,25 +45,6 @@ bool numbers(const std::string& text, std::vector<double>& out) {
   return !out.empty();
 }
 
-const char* kind_name(vm::ClickRefiner::Kind k) {
-  switch (k) {
-    case vm::ClickRefiner::Kind::kCorner:
-      return "corner";
-    case vm::ClickRefiner::Kind::kEdge:
-      return "edge";
-    case vm::ClickRefiner::Kind::kNone:
-      break;
-  }
-  return "none";
-}
-
-json point_json(const vm::MeasuredPoint& p) {
-  return {{"clicked", {p.clicked.x(), p.clicked.y()}},
-          {"refined", {p.refined.x(), p.refined.y()}},
-          {"undistorted", {p.undistorted.x(), p.undistorted.y()}},
-          {"refinement", kind_name(p.kind)},
-          {"sigma_px", p.sigma_px}};
-}
 }  // namespace
 
 int measure_command(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
@@ -122,29 +104,12 @@ int measure_command(const std::vector<std::string>& args, std::ostream& out, std
     return 2;
   }
   if (a.has("--json")) {
-    json lengths = json::array();
-    for (const auto& t : m.targets) {
-      lengths.push_back({{"a", point_json(t.a)},
-                         {"b", point_json(t.b)},
-                         {"length_m", t.length.length_m},
-                         {"sigma_m", t.length.sigma_m},
-                         {"sigma_parts_m",
-                          {{"click", t.length.click_m},
-                           {"scale", t.length.scale_m},
-                           {"obliquity", t.length.obliquity_m}}}});
-    }
-    out << json{{"image", a.value("--image")},
-                {"width", img.cols},
-                {"height", img.rows},
-                {"reference",
-                 {{"a", point_json(m.reference_a)},
-                  {"b", point_json(m.reference_b)},
-                  {"length_m", m.reference_length_m}}},
-                {"plane_distance_m", m.plane_distance_m},
-                {"max_tilt_deg", max_tilt},
-                {"targets", lengths}}
-               .dump(2)
-        << "\n";
+    json j = video::MeasurementJson::measurement(m);
+    j["image"] = a.value("--image");
+    j["width"] = img.cols;
+    j["height"] = img.rows;
+    j["max_tilt_deg"] = max_tilt;
+    out << j.dump(2) << "\n";
     return 0;
   }
   out << std::fixed << std::setprecision(3) << "scorpion measure: reference "
@@ -154,8 +119,9 @@ int measure_command(const std::vector<std::string>& args, std::ostream& out, std
     out << "  target " << i + 1 << ": " << std::setprecision(4) << t.length.length_m << " m +- "
         << t.length.sigma_m << " m (click " << t.length.click_m << ", scale " << t.length.scale_m
         << ", obliquity " << t.length.obliquity_m << ")" << std::setprecision(2) << "  points ("
-        << t.a.refined.x() << ", " << t.a.refined.y() << ") " << kind_name(t.a.kind) << ", ("
-        << t.b.refined.x() << ", " << t.b.refined.y() << ") " << kind_name(t.b.kind) << "\n";
+        << t.a.refined.x() << ", " << t.a.refined.y() << ") "
+        << video::MeasurementJson::refinement_name(t.a.kind) << ", (" << t.b.refined.x() << ", "
+        << t.b.refined.y() << ") " << video::MeasurementJson::refinement_name(t.b.kind) << "\n";
   }
   return 0;
 }

@@ -2,12 +2,16 @@
 
 #include <boost/asio/post.hpp>
 #include <iostream>
+#include <opencv2/imgproc.hpp>
 
 #include "proto/ServerMessages.hpp"
 #include "server/RestApi.hpp"
 #include "server/VehicleGateway.hpp"
 #include "server/WsHub.hpp"
+#include "server/video/MeasureRequest.hpp"
+#include "server/video/MeasurementJson.hpp"
 #include "server/video/MjpegSession.hpp"
+#include "vehicle/media/capture/SampleImage.hpp"
 
 namespace scorpion::server::video {
 
@@ -142,6 +146,8 @@ void VideoService::stop() {
     if (auto v = w.lock()) v->shutdown();
   }
   viewers_.clear();
+  measuring_.stop();  // a measurement in progress finishes; its answer is dropped
+  measuring_.join();
   cameras_.stop();
 }
 
@@ -270,6 +276,77 @@ void VideoService::snapshot(const Request& req, const std::shared_ptr<CameraFeed
   });
   feed->when_newer(overlay, w->after,
                    [this, finish] { net::post(ioc_, [finish] { finish(false); }); });
+}
+
+void VideoService::measure(const Request& req, Respond respond) {
+  proto::FieldError error;
+  const auto r = MeasureRequest::parse(req.body(), error);
+  if (!r) {
+    respond(json_response(req, http::status::bad_request, proto::rest_error(error).dump()));
+    return;
+  }
+  const auto feed = find(r->camera);
+  if (!feed) {
+    std::string known;
+    for (const auto& f : feeds_) known += (known.empty() ? "" : ", ") + f->id();
+    respond(json_response(req, http::status::not_found,
+                          proto::rest_error({"camera_not_found",
+                                             "no camera '" + r->camera + "'; the cameras are: " +
+                                                 (known.empty() ? "none configured" : known),
+                                             "camera"})
+                              .dump()));
+    return;
+  }
+  const auto* frames =
+      cameras_.branch<vehicle::media::FrameBranch>(r->camera, vehicle::media::CameraSet::kFrames);
+  vehicle::media::capture::LatestFrame::Frame frame;
+  if (frames == nullptr || !frames->latest().read(frame)) {
+    respond(error_response(
+        req, http::status::service_unavailable, "camera_no_frame",
+        "camera '" + r->camera + "' has no frame yet (see its status in GET /api/v1/cameras)"));
+    return;
+  }
+  const auto published = calibration_.published(feed->config());
+  // The measurement (colour conversion, refinement: a few ms) on the measuring thread; the
+  // answer back on the io_context, unless the service stopped meanwhile.
+  net::post(measuring_, [this, alive = std::weak_ptr<bool>(alive_), req, r = *r, frame, published,
+                         respond = std::move(respond)]() mutable {
+    Response res;
+    cv::Mat i420, bgr;
+    if (!vehicle::media::capture::SampleImage::to_i420(frame.sample.get(), i420)) {
+      res = error_response(req, http::status::service_unavailable, "camera_no_frame",
+                           "camera '" + r.camera + "': its newest frame could not be read");
+    } else {
+      cv::cvtColor(i420, bgr, cv::COLOR_YUV2BGR_I420);
+      try {
+        const auto m = vehicle::measure::FrameMeasurer(published.intrinsics)
+                           .measure(bgr, r.reference, r.reference_length_m, r.targets, r.refine);
+        json body = MeasurementJson::measurement(m);
+        body["camera"] = r.camera;
+        body["width"] = bgr.cols;
+        body["height"] = bgr.rows;
+        body["frame_seq"] = frame.info.seq;
+        body["t_capture_utc_us"] = frame.info.t_capture_utc_us;
+        body["intrinsics_source"] = published.source;
+        body["refine"] = r.refine;
+        res = json_response(req, http::status::ok, body.dump());
+      } catch (const std::invalid_argument& e) {
+        // The measurer names "reference", "reference_length_m" or "targets[i]": the request's
+        // ref.points, ref.length_m, targets[i].
+        const std::string what = e.what();
+        const std::string field = what.rfind("reference_length_m", 0) == 0 ? "ref.length_m"
+                                  : what.rfind("reference", 0) == 0        ? "ref.points"
+                                  : what.rfind("targets", 0) == 0
+                                      ? what.substr(0, what.find_first_of(" :"))
+                                      : "";
+        res = json_response(req, http::status::bad_request,
+                            proto::rest_error({"bad_request", what, field}).dump());
+      }
+    }
+    net::post(ioc_, [alive, res = std::move(res), respond = std::move(respond)]() mutable {
+      if (!alive.expired()) respond(std::move(res));
+    });
+  });
 }
 
 void VideoService::handle_rest(const Request& req, const std::string& path, Respond respond) {

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <boost/asio/thread_pool.hpp>
+
 #include "server/Net.hpp"
 #include "server/video/CameraCalibration.hpp"
 #include "server/video/CameraFeed.hpp"
@@ -52,6 +54,12 @@ class VideoService {
   // GET /api/v1/cameras, /api/v1/cameras/<id>, /api/v1/cameras/<id>/stats.
   void handle_rest(const Request& req, const std::string& path, Respond respond);
 
+  // POST /api/v1/measure: the caliper (vehicle/measure) on the camera's newest raw frame with
+  // the camera's published model; the refinement runs on the measuring thread, the answer
+  // comes back on the io_context. 400 names the bad field, 404 an unknown camera, 503 a camera
+  // without frames.
+  void measure(const Request& req, Respond respond);
+
   // The simulator's camera faults: a lost camera stops sending frames (the watchdog then says
   // so and restarts it, with back-off), a frozen one repeats its last picture. False when the
   // camera is not a synthetic one.
@@ -74,6 +82,7 @@ class VideoService {
   std::vector<std::shared_ptr<CameraFeed>> feeds_;
   std::vector<std::weak_ptr<MjpegSession>> viewers_;  // closed by stop()
   std::shared_ptr<bool> alive_ = std::make_shared<bool>(true);
+  net::thread_pool measuring_{1};  // POST /api/v1/measure: off the network thread
 };
 
 }  // namespace scorpion::server::video

@@ -40,6 +40,8 @@ TEST(Authorizer, CommandsReadsAndPublicRoutes) {
   EXPECT_EQ(Authorizer::rest_permission("PUT", "/api/v1/mode"), Permission::kCommand);
   EXPECT_EQ(Authorizer::rest_permission("POST", "/api/v1/recordings"), Permission::kCommand);
   EXPECT_EQ(Authorizer::rest_permission("GET", "/api/v1/state"), Permission::kRead);
+  // The caliper reads a frame and moves nothing: observers may measure.
+  EXPECT_EQ(Authorizer::rest_permission("POST", "/api/v1/measure"), Permission::kRead);
   EXPECT_EQ(Authorizer::rest_permission("GET", "/ws"), Permission::kRead);
   EXPECT_EQ(Authorizer::rest_permission("POST", "/api/v1/login"), Permission::kPublic);
   EXPECT_EQ(Authorizer::rest_permission("POST", "/api/v1/setup"), Permission::kPublic);
