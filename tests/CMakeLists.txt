@@ -11,6 +11,11 @@ set(SCORPION_TEST_ENV
 add_library(scorpion_lsan_suppressions OBJECT support/LsanSuppressions.cpp)
 target_link_libraries(scorpion_lsan_suppressions PRIVATE scorpion_warnings)
 # The zero-heap tests' counting operator new, linked into the programs that check it.
+# A yaw sweep rendered by the simulator's camera with the truth of each frame (photosphere tests
+# and bench).
+add_library(scorpion_sweep_frames STATIC support/SweepFrames.cpp)
+target_link_libraries(scorpion_sweep_frames PUBLIC scorpion_photosphere scorpion_sim_render
+                      PRIVATE scorpion_warnings)
 add_library(scorpion_heap_counter OBJECT support/HeapCounter.cpp)
 target_include_directories(scorpion_heap_counter PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(scorpion_heap_counter PRIVATE scorpion_warnings)
