@@ -76,9 +76,9 @@ target_link_libraries(scorpion_cli PUBLIC scorpion_server scorpion_scenario PRIV
 target_sources(scorpion_cli PRIVATE tools/CliArgs.cpp tools/DatasetTruthSource.cpp
                tools/EvalCommand.cpp tools/SynthCommand.cpp tools/MavlinkCommand.cpp
                tools/UserCommand.cpp
-               tools/SensorsCommand.cpp tools/CalibrateCommand.cpp)
+               tools/SensorsCommand.cpp tools/CalibrateCommand.cpp tools/StitchCommand.cpp)
 target_link_libraries(scorpion_cli PUBLIC scorpion_sim_dataset scorpion_perception_eval
-                      scorpion_calibration)
+                      scorpion_calibration scorpion_photosphere)
 
 add_executable(scorpion tools/scorpion_main.cpp)
 target_link_libraries(scorpion PRIVATE scorpion_cli scorpion_warnings)

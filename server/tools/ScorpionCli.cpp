@@ -15,6 +15,7 @@
 #include "server/tools/EvalCommand.hpp"
 #include "server/tools/MavlinkCommand.hpp"
 #include "server/tools/SensorsCommand.hpp"
+#include "server/tools/StitchCommand.hpp"
 #include "server/tools/SynthCommand.hpp"
 #include "server/tools/UserCommand.hpp"
 #include "vehicle/control/AllocationStage.hpp"
@@ -45,6 +46,8 @@ const char* kUsage =
     "                         calibration views of a 9x6 board (25 mm) and the true lens\n"
     "  calibrate --dir DIR --board 9x6 --square 0.025 [--out FILE.yml] [--json]\n"
     "                         solve a camera from chessboard views (OpenCV YAML out)\n"
+    "  stitch --dir DIR --out PANO.jpg [--calib C.yml] [--width N] [--json]\n"
+    "                         a 360-degree equirectangular photosphere from overlapping photos\n"
     "  eval --dataset DIR --detector NAME[,NAME...] [--score S] [--option K=V]... [--json]\n"
     "                         precision, recall, F1, AP@0.5, mAP@0.5:0.95, confusion matrix\n"
     "  mavlink decode|encode|messages [--in FILE] [--hex]\n"
@@ -210,6 +213,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     if (args[0] == "detect") return DetectCommand::run(args, out, err);
     if (args[0] == "synth") return synth_command(args, out, err);
     if (args[0] == "calibrate") return calibrate_command(args, out, err);
+    if (args[0] == "stitch") return stitch_command(args, out, err);
     if (args[0] == "eval") return eval_command(args, out, err);
     if (args[0] == "mavlink") return mavlink_command(args, std::cin, out, err);
     if (args[0] == "user") return user_command(args, std::cin, out, err);

@@ -29,7 +29,11 @@ std::vector<std::pair<int, int>> PairMatcher::match(const std::vector<FrameFeatu
     return out;
   }
   std::vector<std::vector<cv::DMatch>> knn;
-  indexes_[static_cast<std::size_t>(j)]->knnMatch(query.descriptors, knn, 2);
+  try {
+    indexes_[static_cast<std::size_t>(j)]->knnMatch(query.descriptors, knn, 2);
+  } catch (const cv::Exception&) {
+    return out;  // an index FLANN cannot search (too few distinct descriptors): no matches
+  }
   // The best query per train feature.
   std::vector<int> best_query(static_cast<std::size_t>(train.descriptors.rows), -1);
   std::vector<float> best_distance(static_cast<std::size_t>(train.descriptors.rows), 1e30F);
