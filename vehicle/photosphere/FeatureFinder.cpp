@@ -30,7 +30,8 @@ FrameFeatures FeatureFinder::find(const cv::Mat& bgr) const {
     const int cy = std::clamp(
         static_cast<int>(kp.pt.y * static_cast<float>(rows_) / static_cast<float>(grey.rows)), 0,
         rows_ - 1);
-    grid[static_cast<std::size_t>(cy * cols_ + cx)].push_back(kp);
+    const int cell = cy * cols_ + cx;
+    grid[static_cast<std::size_t>(cell)].push_back(kp);
   }
   std::vector<cv::KeyPoint> kept;
   for (auto& cell : grid) {

@@ -67,7 +67,7 @@ class PhotosphereStitcher {
   using Progress = std::function<void(std::string_view stage, double fraction)>;
 
   PhotosphereStitcher() : PhotosphereStitcher(Options{}) {}
-  explicit PhotosphereStitcher(Options options) : options_(std::move(options)) {}
+  explicit PhotosphereStitcher(const Options& options) : options_(options) {}
 
   [[nodiscard]] StitchResult stitch(const std::vector<SphereFrame>& frames,
                                     const Progress& progress = {}) const;
