@@ -6,6 +6,7 @@
 #include "vehicle/control/ControlMode.hpp"
 #include "vehicle/control/ControlTuning.hpp"
 #include "vehicle/control/PilotInput.hpp"
+#include "vehicle/control/YawSweep.hpp"
 #include "vehicle/sim/faults/FaultKind.hpp"
 
 namespace scorpion::vehicle::control {
@@ -23,6 +24,8 @@ struct ControlCommand {
     kSetTuning,           // new live parameters (gains, limits, shaping), all at once
     kSetFault,            // the simulator: inject a fault (fault, fault_params)
     kClearFault,          // the simulator: clear a fault
+    kStartSweep,          // the photosphere's yaw sweep (sweep), in station keeping
+    kAbortSweep,
   };
   Kind kind = Kind::kInput;
   std::uint64_t id = 0;  // echoed in the ControlEvent that answers it (0 = no answer wanted)
@@ -33,6 +36,7 @@ struct ControlCommand {
   ControlTuning tuning{};                                        // kSetTuning
   sim::faults::FaultKind fault = sim::faults::FaultKind::kLeak;  // kSetFault, kClearFault
   std::array<double, 2> fault_params{};
+  YawSweepConfig sweep{};  // kStartSweep
 };
 
 }  // namespace scorpion::vehicle::control

@@ -1,5 +1,7 @@
 #include "vehicle/control/ControlLoop.hpp"
 
+#include "vehicle/core/Euler.hpp"
+
 #include <pthread.h>
 #include <sched.h>
 
@@ -255,6 +257,80 @@ void ControlLoop::apply(const ControlCommand& cmd, std::int64_t now) {
     case ControlCommand::Kind::kClearFault:
       set_fault(cmd, now);
       break;
+    case ControlCommand::Kind::kStartSweep:
+      start_sweep(cmd);
+      break;
+    case ControlCommand::Kind::kAbortSweep:
+      if (!sweep_.running()) {
+        emit(K::kCommandResult, cmd.id, false, safety::AlertSeverity::kInfo, "no_sweep",
+             "no yaw sweep is running");
+        break;
+      }
+      abort_sweep("pilot_abort", "yaw sweep aborted by the pilot");
+      emit(K::kCommandResult, cmd.id, true, safety::AlertSeverity::kInfo, "ok", "sweep aborted");
+      break;
+  }
+}
+
+void ControlLoop::start_sweep(const ControlCommand& cmd) {
+  using K = ControlEvent::Kind;
+  if (!armed_ || !have_state_) {
+    emit(K::kCommandResult, cmd.id, false, safety::AlertSeverity::kInfo, "not_armed",
+         "the yaw sweep needs the vehicle armed: arm first");
+    return;
+  }
+  if (sweep_.running()) {
+    emit(K::kCommandResult, cmd.id, false, safety::AlertSeverity::kInfo, "sweep_running",
+         "a yaw sweep is already running: abort it first");
+    return;
+  }
+  // Station keeping holds the position while the vehicle turns.
+  if (mode_ != ControlMode::kStationKeep) set_mode(ControlMode::kStationKeep, 0);
+  if (mode_ != ControlMode::kStationKeep) {
+    emit(K::kCommandResult, cmd.id, false, safety::AlertSeverity::kWarning, "no_position",
+         "the yaw sweep needs station keeping, which needs a valid position estimate (DVL or "
+         "USBL)");
+    return;
+  }
+  const double heading = core::euler_zyx_from_quaternion(last_state_.attitude_wxyz)[2];
+  if (!sweep_.start(cmd.sweep, heading)) {
+    emit(K::kCommandResult, cmd.id, false, safety::AlertSeverity::kInfo, "bad_sweep",
+         "sweep rate must be 0.5-30 deg/s and its step 1-90 deg");
+    return;
+  }
+  ++sweep_id_;
+  emit(K::kStateChanged, 0, true, safety::AlertSeverity::kInfo, "sweep", "running");
+  emit(K::kCommandResult, cmd.id, true, safety::AlertSeverity::kInfo, "ok", "sweep started");
+}
+
+void ControlLoop::abort_sweep(std::string_view reason, std::string_view message) {
+  if (!sweep_.running()) return;
+  sweep_.abort(reason);
+  emit(ControlEvent::Kind::kStateChanged, 0, true, safety::AlertSeverity::kInfo, "sweep",
+       "aborted");
+  emit(ControlEvent::Kind::kAlert, 0, true, safety::AlertSeverity::kInfo, "sweep_aborted", message);
+}
+
+void ControlLoop::run_sweep(const core::VehicleState& s, bool drive, double dt) {
+  if (!sweep_.running()) return;
+  if (!drive) {
+    abort_sweep("not_driving", "yaw sweep aborted: disarmed or no live pilot input");
+    return;
+  }
+  if (mode_ != ControlMode::kStationKeep) {
+    abort_sweep("mode_changed", "yaw sweep aborted: the mode changed");
+    return;
+  }
+  // The pilot's sticks always win: any deflection ends the sweep and drives this cycle.
+  if (mapping_.any_stick_deflected(input_)) {
+    abort_sweep("pilot_stick", "yaw sweep aborted: the pilot took the sticks");
+    return;
+  }
+  const double heading = core::euler_zyx_from_quaternion(s.attitude_wxyz)[2];
+  const double setpoint = sweep_.update(heading, dt);
+  modes_.steer_heading(setpoint, sweep_.setpoint_rate());
+  if (!sweep_.running()) {
+    emit(ControlEvent::Kind::kStateChanged, 0, true, safety::AlertSeverity::kInfo, "sweep", "done");
   }
 }
 
@@ -445,6 +521,7 @@ void ControlLoop::step() {
   core::ActuatorCommand& cmd = command_;
   output_.neutral(now, s.thruster_count, cmd);
   const bool drive = armed_ && !stale;
+  run_sweep(s, drive, dt);
   if (drive) {
     demand = modes_.compute(mode_, mapping_.demand(input_), gain_, cap, allocator_.envelope(), s,
                             nav_.estimate(), dt);
@@ -524,6 +601,18 @@ void ControlLoop::step() {
   snap_.north_setpoint_m = sp.north_m;
   snap_.east_setpoint_m = sp.east_m;
   snap_.weathervane = sp.weathervane;
+  snap_.sweep_state = static_cast<std::uint8_t>(sweep_.state());
+  snap_.sweep_turned_rad = sweep_.turned_rad();
+  snap_.sweep_progress = sweep_.progress();
+  snap_.sweep_frames_due = sweep_.frames_due();
+  snap_.sweep_frame_count = sweep_.frame_count();
+  snap_.sweep_id = sweep_id_;
+  {
+    const auto reason = sweep_.reason();
+    snap_.sweep_reason.fill('\0');
+    std::copy_n(reason.begin(), std::min(reason.size(), snap_.sweep_reason.size() - 1),
+                snap_.sweep_reason.begin());
+  }
   snap_.nav_sigma_m = nav_.estimate().horizontal_sigma_m;
   snap_.loop_period_s = dt;
   const sim::faults::FaultSet* faults = backend_.faults();

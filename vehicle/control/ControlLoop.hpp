@@ -13,6 +13,7 @@
 #include "vehicle/control/ControlLoopConfig.hpp"
 #include "vehicle/control/ControlSnapshot.hpp"
 #include "vehicle/control/LoopTiming.hpp"
+#include "vehicle/control/YawSweep.hpp"
 #include "vehicle/core/Clock.hpp"
 #include "vehicle/core/CommandQueue.hpp"
 #include "vehicle/core/EventRing.hpp"
@@ -64,6 +65,11 @@ class ControlLoop {
   void set_thruster_enabled(int thruster, bool enabled, std::uint64_t id);
   void set_tuning(const ControlTuning& t, std::uint64_t id);
   void set_fault(const ControlCommand& cmd, std::int64_t now);
+  void start_sweep(const ControlCommand& cmd);
+  void abort_sweep(std::string_view reason, std::string_view message);
+  // The yaw sweep's cycle: aborts when the pilot's sticks move, the mode changes or the loop
+  // stops driving; otherwise steers the held heading.
+  void run_sweep(const core::VehicleState& s, bool drive, double dt);
   // The health supervisor on this cycle's state: its changes become alerts, and the optional
   // automatic responses act on them.
   void supervise(std::int64_t now);
@@ -86,6 +92,8 @@ class ControlLoop {
   AllocationStage& allocator_;
   InputMapping mapping_;
   ModeController modes_;
+  YawSweep sweep_;
+  std::uint32_t sweep_id_ = 0;
   safety::InputWatchdog watchdog_;
   nav::NavEstimator nav_;
   safety::AlertSupervisor supervisor_;

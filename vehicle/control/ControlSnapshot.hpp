@@ -41,6 +41,15 @@ struct ControlSnapshot {
   double north_setpoint_m = 0;
   double east_setpoint_m = 0;
   bool weathervane = false;  // station keeping: the held heading follows the current
+  // The photosphere's yaw sweep: state (YawSweep::State), measured turn, frames due so far (a
+  // frame is grabbed each time it rises), frames in a sweep, why it stopped when aborted.
+  std::uint8_t sweep_state = 0;
+  double sweep_turned_rad = 0;
+  double sweep_progress = 0;
+  int sweep_frames_due = 0;
+  int sweep_frame_count = 0;
+  std::uint32_t sweep_id = 0;  // rises with every start
+  std::array<char, 24> sweep_reason{};
   // The simulator's injected faults (faults_supported false on a real backend).
   bool faults_supported = false;
   sim::faults::FaultSet faults{};

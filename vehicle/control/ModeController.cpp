@@ -110,7 +110,13 @@ allocation::Wrench ModeController::compute(ControlMode mode, const StickDemand& 
     // Its turn rate is fed forward into the yaw-rate demand, so the heading follows the
     // turning setpoint instead of lagging it by rate / heading_kp.
     double turn_rate = 0;
-    if (mode == ControlMode::kStationKeep && d.yaw == 0.0 && sp_.heading_held) {
+    if (steered_) {
+      // An automatic manoeuvre (the photosphere's yaw sweep) owns the heading this cycle.
+      sp_.heading_rad = steer_heading_;
+      sp_.heading_held = true;
+      turn_rate = steer_rate_;
+      steered_ = false;
+    } else if (mode == ControlMode::kStationKeep && d.yaw == 0.0 && sp_.heading_held) {
       const double turned = vane_.update(station_.integral_ne(), sp_.heading_rad, envelope, dt);
       if (dt > 0) turn_rate = core::wrap_pi(turned - sp_.heading_rad) / dt;
       sp_.heading_rad = turned;

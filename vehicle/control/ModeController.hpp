@@ -83,6 +83,13 @@ class ModeController {
     sp_.depth_held = true;
   }
   [[nodiscard]] const allocation::Wrench& incremental_held() const { return incremental_.held(); }
+  // An automatic manoeuvre sets the held heading for the next compute, turning at rate (fed
+  // forward), in place of the weathervane; the pilot's yaw stick is the loop's business.
+  void steer_heading(double heading_rad, double rate_rad_s) {
+    steered_ = true;
+    steer_heading_ = heading_rad;
+    steer_rate_ = rate_rad_s;
+  }
 
  private:
   void reset_gains();
@@ -116,6 +123,8 @@ class ModeController {
   Eigen::Quaterniond att_ = Eigen::Quaterniond::Identity();  // attitude of the last compute
   double depth_force_ned_ = 0;                               // last depth-loop output, world z
   bool depth_active_ = false, roll_active_ = false, yaw_active_ = false, station_active_ = false;
+  bool steered_ = false;
+  double steer_heading_ = 0, steer_rate_ = 0;
   // The last output and its mode: a loop that starts on a switch takes the wrench already
   // applied on its axis (what still differs is blended out by the control loop).
   bool have_output_ = false;
