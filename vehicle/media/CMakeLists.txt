@@ -13,6 +13,7 @@ add_library(scorpion_media STATIC
   H264Encoder.cpp
   KeyframeLimiter.cpp
   MjpegBranch.cpp
+  RtpPush.cpp
   TeeBranch.cpp
   capture/CameraConfig.cpp
   capture/CameraHints.cpp

@@ -8,7 +8,8 @@ CameraStream::CameraStream(CameraTap tap, const core::Clock& clock, ElementReape
 
 CameraStream::~CameraStream() {
   recorder_.reset();  // stops and closes the file
-  fanout_.reset();    // removes every peer, waits for the reaper
+  rtp_push_.reset();
+  fanout_.reset();  // removes every peer, waits for the reaper
   encoder_.reset();
 }
 
@@ -21,6 +22,12 @@ webrtc::WebRtcFanout& CameraStream::fanout() {
   if (!fanout_)
     fanout_ = std::make_unique<webrtc::WebRtcFanout>(tap_.pipeline, encoder(), reaper_, ice_);
   return *fanout_;
+}
+
+RtpPush& CameraStream::start_rtp_push(const RtpPush::Target& target) {
+  rtp_push_.reset();
+  rtp_push_ = std::make_unique<RtpPush>(tap_.pipeline, encoder(), target, tap_.id);
+  return *rtp_push_;
 }
 
 record::Recorder& CameraStream::start_recording(const std::string& path,
