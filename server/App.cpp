@@ -70,6 +70,8 @@ int App::run() {
                          });
   // Detectors on every camera that has them, each on a worker of its own.
   p.server.perception().start(cfg_.cameras, cfg_.perception);
+  // The topside Janus, when configured: RTP off the cameras' encoders, its API on a thread.
+  p.server.janus().start();
 
   net::signal_set signals(p.ioc, SIGINT, SIGTERM);
   signals.async_wait([&](const error_code& ec, int sig) {

@@ -46,7 +46,14 @@ add_library(scorpion_server STATIC
   auth/SessionTokens.cpp
   alerts/AlertBook.cpp
   alerts/AlertsConfig.cpp
-  faults/FaultService.cpp)
+  faults/FaultService.cpp
+  janus/HttpUrl.cpp
+  janus/JanusApi.cpp
+  janus/JanusConfig.cpp
+  janus/JanusHttpTransport.cpp
+  janus/JanusMountpoints.cpp
+  janus/JanusService.cpp
+  janus/RetryBackoff.cpp)
 target_include_directories(scorpion_server PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(scorpion_server PUBLIC BOOST_ASIO_SEPARATE_COMPILATION
                            BOOST_BEAST_SEPARATE_COMPILATION BOOST_ASIO_NO_DEPRECATED)

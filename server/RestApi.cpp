@@ -11,6 +11,7 @@
 #include "server/WsHub.hpp"
 #include "server/auth/AuthService.hpp"
 #include "server/faults/FaultService.hpp"
+#include "server/janus/JanusService.hpp"
 #include "server/manipulator/ManipulatorService.hpp"
 #include "server/perception/PerceptionService.hpp"
 #include "server/recording/RecordingService.hpp"
@@ -334,6 +335,7 @@ const std::vector<RestApi::Route>& RestApi::routes() {
       {"GET", "/api/v1/cameras/{id}/stats"},
       // Video out (server/webrtc, server/recording): answered in their own block of handle().
       {"GET", "/api/v1/webrtc"},
+      {"GET", "/api/v1/janus"},
       {"GET", "/api/v1/recordings"},
       {"POST", "/api/v1/recordings"},
       {"DELETE", "/api/v1/recordings/active"},
@@ -372,6 +374,11 @@ void RestApi::handle(const Request& req, Respond respond) {
   // Video out: WebRTC peers and recordings answer for their own paths (and path parameters).
   if (path == "/api/v1/webrtc" && webrtc_ != nullptr && method == "GET") {
     respond(json_response(req, http::status::ok, webrtc_->status_json().dump()));
+    return;
+  }
+  if (path == "/api/v1/janus" && method == "GET") {
+    const auto body = janus_ != nullptr ? janus_->status_json() : json{{"configured", false}};
+    respond(json_response(req, http::status::ok, body.dump()));
     return;
   }
   if (recordings_ != nullptr && recordings_->handle(req, path, respond)) return;

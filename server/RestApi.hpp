@@ -16,6 +16,9 @@ class PilotHandover;
 namespace video {
 class VideoService;
 }
+namespace janus {
+class JanusService;
+}
 namespace webrtc {
 class WebRtcService;
 }
@@ -61,6 +64,8 @@ class RestApi {
   void set_auth(auth::AuthService* a) { auth_ = a; }
   // Requests to pilot (GET /pilot, /pilot/requests...); without it they answer 503.
   void set_handover(PilotHandover* h) { handover_ = h; }
+  // The topside Janus (GET /janus); without it the route says it is not configured.
+  void set_janus(janus::JanusService* j) { janus_ = j; }
   void handle(const Request& req, Respond respond);
 
  private:
@@ -89,6 +94,7 @@ class RestApi {
   manipulator::ManipulatorService* manipulators_ = nullptr;
   faults::FaultService* faults_ = nullptr;
   PilotHandover* handover_ = nullptr;
+  janus::JanusService* janus_ = nullptr;
   // Dry runs get a solver of their own: the control loop's is never touched from here.
   vehicle::control::AllocationStage dry_run_;
 };

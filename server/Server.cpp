@@ -6,6 +6,10 @@
 #include "server/HttpSession.hpp"
 #include "server/WsSession.hpp"
 
+// Where Debian's libjs-janus-gateway puts janus.js (the console's "watch via topside server").
+constexpr const char* kJanusJsDir = "/usr/share/javascript/janus-gateway";
+constexpr std::string_view kJanusJsPrefix = "/vendor/janus-gateway";
+
 #ifndef SCORPION_WEB_ROOT
 #define SCORPION_WEB_ROOT "web"
 #endif
@@ -51,8 +55,10 @@ Server::Server(net::io_context& ioc, const ServerConfig& cfg, vehicle::control::
       auth_(ioc.get_executor(), clock, cfg.auth),
       manipulators_(clock, cfg.backend == vehicle::backend::BackendKind::kSim),
       faults_(ioc, gateway_, hub_, video_, cfg),
+      janus_(cameras_, clock, cfg.janus),
       rest_(gateway_, hub_, cfg, &video_, &webrtc_, &recordings_, &perception_),
-      files_(cfg.web_root.empty() ? std::string(SCORPION_WEB_ROOT) : cfg.web_root) {
+      files_(cfg.web_root.empty() ? std::string(SCORPION_WEB_ROOT) : cfg.web_root),
+      janus_js_(kJanusJsDir) {
   rest_.set_manipulators(&manipulators_);
   hub_.set_manipulators(&manipulators_);
   rest_.set_faults(&faults_);
@@ -60,6 +66,7 @@ Server::Server(net::io_context& ioc, const ServerConfig& cfg, vehicle::control::
   rest_.set_auth(&auth_);
   hub_.set_handover(&handover_);
   rest_.set_handover(&handover_);
+  rest_.set_janus(&janus_);
 }
 
 void Server::start() {
@@ -102,6 +109,7 @@ void Server::shutdown() {
   recordings_.stop_downloads();
   // Peers and recordings branch off the cameras: they go while the cameras still play.
   webrtc_.close_all();
+  janus_.stop();  // its mountpoints destroyed, then its pushes off the cameras
   perception_.stop();
   manipulators_.stop();
   handover_.stop();
@@ -142,6 +150,18 @@ void Server::handle_http(const Request& req, RestApi::Respond respond) {
   }
   if (target.substr(0, 7) == "/video/") {
     video_.handle_http(req, std::move(respond));
+    return;
+  }
+  if (target.substr(0, kJanusJsPrefix.size() + 1) == std::string(kJanusJsPrefix) + "/") {
+    Request r = req;
+    r.target(std::string(target.substr(kJanusJsPrefix.size())));
+    Response res = janus_js_.serve(r);
+    if (res.result() == http::status::not_found) {
+      res.body() = "not found: " + std::string(target) +
+                   " (install Debian's libjs-janus-gateway: apt-get install libjs-janus-gateway)\n";
+      res.prepare_payload();
+    }
+    respond(std::move(res));
     return;
   }
   respond(files_.serve(req));

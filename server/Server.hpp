@@ -14,6 +14,7 @@
 #include "server/WsHub.hpp"
 #include "server/auth/AuthService.hpp"
 #include "server/faults/FaultService.hpp"
+#include "server/janus/JanusService.hpp"
 #include "server/manipulator/ManipulatorService.hpp"
 #include "server/perception/PerceptionService.hpp"
 #include "server/recording/RecordingService.hpp"
@@ -55,6 +56,7 @@ class Server {
   [[nodiscard]] std::optional<Response> refuse_websocket(const Request& req) const;
   video::VideoService& video() { return video_; }
   perception::PerceptionService& perception() { return perception_; }
+  janus::JanusService& janus() { return janus_; }
 
  private:
   void do_accept();
@@ -75,8 +77,10 @@ class Server {
   auth::AuthService auth_;                        // logins, and who may make which request
   manipulator::ManipulatorService manipulators_;  // its own 100 Hz thread
   faults::FaultService faults_;                   // the simulator's instructor tools
+  janus::JanusService janus_;                     // RTP to the topside Janus; its own thread
   RestApi rest_;
   StaticFiles files_;
+  StaticFiles janus_js_;  // Debian's libjs-janus-gateway, served from this origin
   unsigned short port_ = 0;
   std::uint64_t next_session_ = 1;
   std::vector<std::weak_ptr<HttpSession>> http_;  // closed by shutdown()

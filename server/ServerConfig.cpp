@@ -434,6 +434,10 @@ void apply_config_json(const json& j, ServerConfig& cfg, const std::string& orig
                                                                                  origin);
       continue;
     }
+    if (section == "janus") {  // server/janus/JanusConfig: the topside media server
+      janus::apply_janus_section(body, cfg.janus, origin);
+      continue;
+    }
     if (section == "alerts") {  // server/alerts/AlertsConfig: the supervisor's thresholds
       alerts::apply_alerts_section(body, cfg.control, origin);
       continue;
@@ -485,7 +489,8 @@ std::string config_reference() {
   }
   o << video::camera_keys_reference();
   o << thruster_keys_reference() << perception::perception_keys_reference()
-    << auth::auth_keys_reference() << alerts::alerts_keys_reference();
+    << auth::auth_keys_reference() << alerts::alerts_keys_reference()
+    << janus::janus_keys_reference();
   return o.str();
 }
 
@@ -499,6 +504,7 @@ json config_json(const ServerConfig& cfg) {
   j["auth"] = auth::auth_section_json(cfg.auth);
   j["pilot"] = auth::pilot_section_json(cfg.auth);
   j["alerts"] = alerts::alerts_section_json(cfg.control);
+  j["janus"] = janus::janus_section_json(cfg.janus);
   return j;
 }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "server/auth/AuthConfig.hpp"
+#include "server/janus/JanusConfig.hpp"
 #include "server/perception/PerceptionConfig.hpp"
 #include "vehicle/allocation/ThrusterLayout.hpp"
 #include "vehicle/backend/BackendKind.hpp"
@@ -63,6 +64,8 @@ struct ServerConfig {
   perception::PerceptionConfig perception;
   // Accounts and the pilot lease: the `auth` and `pilot` sections (server/auth/AuthConfig).
   auth::AuthConfig auth;
+  // The topside Janus the cameras are pushed to: the `janus` section (server/janus/JanusConfig).
+  janus::JanusConfig janus;
   // Not a key: the --config file this configuration came from ("" = none). Parameters changed
   // while running are written back to it.
   std::string config_file;

@@ -1,0 +1,60 @@
+#include "server/janus/JanusConfig.hpp"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+using nlohmann::json;
+using scorpion::server::janus::apply_janus_section;
+using scorpion::server::janus::JanusConfig;
+
+namespace {
+
+std::string error_of(const json& body) {
+  JanusConfig c;
+  try {
+    apply_janus_section(body, c, "config file 'x.json'");
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(JanusConfig, ReadsTheSection) {
+  JanusConfig c;
+  apply_janus_section(json::parse(R"({"url":"http://10.0.0.2:8088/janus",
+      "cameras":{"front":{"port":5004,"mountpoint_id":1},"wide":{"port":5006,"mountpoint_id":2}}})"),
+                      c, "test");
+  EXPECT_TRUE(c.configured());
+  ASSERT_EQ(c.cameras.size(), 2U);
+  EXPECT_EQ(c.cameras[0].id, "front");
+  EXPECT_EQ(c.cameras[0].port, 5004);
+  EXPECT_EQ(c.cameras[1].mountpoint, 2U);
+  EXPECT_FALSE(JanusConfig{}.configured());
+}
+
+TEST(JanusConfig, NamesTheKeyAndWhatIsAllowed) {
+  EXPECT_NE(error_of(json::parse(R"({"url":"https://x/janus"})")).find("'janus.url'"),
+            std::string::npos);
+  EXPECT_NE(error_of(json::parse(R"({"url":"http://x/janus"})")).find("janus.cameras"),
+            std::string::npos);
+  const auto port = error_of(
+      json::parse(R"({"url":"http://x/janus","cameras":{"front":{"port":0,"mountpoint_id":1}}})"));
+  EXPECT_NE(port.find("janus.cameras.front.port"), std::string::npos);
+  EXPECT_NE(port.find("1 to 65535"), std::string::npos);
+  const auto dup = error_of(json::parse(
+      R"({"url":"http://x/janus","cameras":{"a":{"port":5004,"mountpoint_id":1},"b":{"port":5004,"mountpoint_id":2}}})"));
+  EXPECT_NE(dup.find("another camera"), std::string::npos);
+  EXPECT_NE(error_of(json::parse(R"({"bogus":1})")).find("unknown key"), std::string::npos);
+  EXPECT_NE(error_of(json::parse(R"({"url":"http://x/janus","cameras":{"front":{"port":5004}}})"))
+                .find("mountpoint_id"),
+            std::string::npos);
+}
+
+TEST(JanusConfig, NeverShowsTheAdminKey) {
+  JanusConfig c;
+  c.admin_key = "secret";
+  EXPECT_EQ(scorpion::server::janus::janus_section_json(c)["admin_key"], "(set)");
+}
