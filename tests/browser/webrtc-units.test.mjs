@@ -28,3 +28,21 @@ test('detections are matched to a frame by rtp_ts within one tick, never to a ne
   const wrapped = [{ seq: 9, rtp_ts: 2 ** 32 - 1 }];
   assert.equal(detectionsForRtp(wrapped, 0).seq, 9);
 });
+
+test('topside: watched only where the vehicle says Janus is up and has the camera', async () => {
+  const { topsideMount } = await import('../../web/js/topside.js');
+  const status = {
+    configured: true,
+    state: 'up',
+    public_url: 'http://10.0.0.2:8088/janus',
+    cameras: [{ camera: 'front', mountpoint_id: 7, created: true }, { camera: 'wide', mountpoint_id: 8, created: false }],
+  };
+  assert.deepEqual(topsideMount(status, 'front'), { url: 'http://10.0.0.2:8088/janus', mountpoint: 7 });
+  assert.equal(topsideMount(status, 'wide'), null); // its mountpoint is not there
+  assert.equal(topsideMount(status, 'rear'), null);
+  assert.equal(topsideMount({ ...status, state: 'down' }, 'front'), null);
+  assert.equal(topsideMount({ configured: false }, 'front'), null);
+  assert.equal(topsideMount(null, 'front'), null);
+  assert.equal(chooseTransport('topside', true), 'webrtc');
+  assert.equal(chooseTransport('topside', false), 'mjpeg');
+});

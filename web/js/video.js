@@ -6,7 +6,15 @@
 import { DetectionList, Highlight } from './detection-list.js';
 import { DetectionStore, OverlayToggles, drawDetections } from './overlay.js';
 import { MjpegReader } from './video-mjpeg.js';
+import { TopsideTransport, topsideMount } from './topside.js';
 import { WebRtcTransport, chooseTransport, detectionsForRtp } from './webrtc.js';
+
+// What the path badge on a view says for each way the picture can come.
+export const PATH_LABELS = Object.freeze({
+  topside: 'via topside server',
+  webrtc: 'direct WebRTC',
+  mjpeg: 'MJPEG',
+});
 
 export class VideoView {
   // el: a .video-view element with a canvas.frame and a canvas.overlay inside.
@@ -15,6 +23,12 @@ export class VideoView {
     this.frameCanvas = el.querySelector('canvas.frame');
     this.overlayCanvas = el.querySelector('canvas.overlay');
     this.label = el.querySelector('.video-label');
+    // Which path the picture takes (topside server, direct WebRTC, MJPEG), and why not a
+    // better one in its title.
+    this.pathEl = el.querySelector('.video-path') ?? document.createElement('span');
+    this.pathEl.className = 'video-path';
+    if (!this.pathEl.parentNode) el.append(this.pathEl);
+    this.topside = null; // GET /api/v1/janus (VideoPanel sets it)
     this.store = store;
     this.toggles = toggles;
     this.transport = transport;
@@ -63,24 +77,41 @@ export class VideoView {
       this.el.dataset.problem = camera.error;
       return;
     }
+    delete this.el.dataset.fallback;
     if (this.client && chooseTransport(this.transport, 'RTCPeerConnection' in globalThis) === 'webrtc') {
+      // auto and topside watch through the topside server where it serves this camera.
+      const mount = this.transport === 'webrtc' ? null : topsideMount(this.topside, camera.id);
+      if (mount) {
+        this.startWebRtc(camera, mount);
+        return;
+      }
       this.startWebRtc(camera);
       return;
     }
     this.startMjpeg(camera);
   }
 
-  // WebRTC into a <video> over the frame canvas; MJPEG takes over when it does not come up.
-  startWebRtc(camera) {
+  setPath(path) {
+    this.el.dataset.transport = path;
+    this.pathEl.dataset.path = path;
+    this.pathEl.textContent = PATH_LABELS[path] ?? path;
+    this.pathEl.title = this.el.dataset.fallback ? `fell back: ${this.el.dataset.fallback}` : '';
+  }
+
+  // WebRTC into a <video> over the frame canvas, through the topside server's mountpoint
+  // when given one (falling back to direct WebRTC), else straight from the vehicle (falling
+  // back to MJPEG).
+  startWebRtc(camera, mount = null) {
     const video = document.createElement('video');
     video.className = 'webrtc';
     video.muted = true;
     video.autoplay = true;
     video.playsInline = true;
     this.el.prepend(video);
-    this.el.dataset.transport = 'webrtc';
-    delete this.el.dataset.fallback;
-    const t = new WebRtcTransport({ client: this.client, camera: camera.id, video });
+    this.setPath(mount ? 'topside' : 'webrtc');
+    const t = mount
+      ? new TopsideTransport({ mount, video })
+      : new WebRtcTransport({ client: this.client, camera: camera.id, video });
     this.webrtc = t;
     t.addEventListener('connected', (e) => {
       this.el.dataset.firstFrameMs = String(Math.round(e.detail.firstFrameMs));
@@ -109,8 +140,10 @@ export class VideoView {
     t.addEventListener('fallback', (e) => {
       if (this.webrtc !== t) return;
       this.stopWebRtc(false);
-      this.el.dataset.fallback = e.detail.reason;
-      this.startMjpeg(camera);
+      const before = this.el.dataset.fallback;
+      this.el.dataset.fallback = before ? `${before}; ${e.detail.reason}` : e.detail.reason;
+      if (mount) this.startWebRtc(camera);
+      else this.startMjpeg(camera);
     });
     t.start();
   }
@@ -125,7 +158,7 @@ export class VideoView {
   }
 
   startMjpeg(camera) {
-    this.el.dataset.transport = 'mjpeg';
+    this.setPath('mjpeg');
     this.reader = new MjpegReader(camera.streams.mjpeg, (f) => this.onFrame(f), (why) => {
       this.el.dataset.problem = why;
       this.label.textContent = `${camera.id}: ${why}`;
@@ -246,6 +279,7 @@ export class VideoPanel {
       });
     }
     this.cameras = [];
+    this.topside = null;
     client.addEventListener('detections', (e) => this.onDetections(e.detail));
     root.querySelector('#video-swap')?.addEventListener('click', () => this.swap());
     window.addEventListener('pagehide', () => {
@@ -267,6 +301,17 @@ export class VideoPanel {
       this.root.querySelector('#video-main .video-label').textContent = 'no cameras configured';
       return;
     }
+    // The topside server, when the vehicle has one: asked before the first picture starts.
+    try {
+      const r = await fetch('/api/v1/janus', { cache: 'no-store' });
+      this.topside = r.ok ? await r.json() : null;
+    } catch {
+      this.topside = null;
+    }
+    this.main.topside = this.small.topside = this.topside;
+    this.root.dataset.topside = this.topside?.configured ? (this.topside.state ?? 'down') : 'none';
+    const option = this.transportSelect?.querySelector('option[value="topside"]');
+    if (option) option.hidden = !this.topside?.configured;
     const pick = (id) => this.cameras.find((c) => c.id === id);
     const mainCam = pick('front') ?? this.cameras[0];
     const smallCam = pick('wide') ?? this.cameras.find((c) => c !== mainCam) ?? null;

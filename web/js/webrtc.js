@@ -5,7 +5,8 @@
 // Frames come with requestVideoFrameCallback's rtpTimestamp, which the vehicle keeps on the
 // same 90 kHz clock as the detections' rtp_ts (timestamp-offset 0 from the frame's PTS).
 
-export const TRANSPORTS = Object.freeze(['auto', 'webrtc', 'mjpeg']);
+// topside: through the topside server where there is one (docs/scale-out.md), like auto.
+export const TRANSPORTS = Object.freeze(['auto', 'topside', 'webrtc', 'mjpeg']);
 const RTP_WRAP = 2 ** 32;
 
 /** auto and webrtc try WebRTC where the browser has it; mjpeg (or no RTCPeerConnection) does not. */
@@ -39,6 +40,24 @@ export function detectionsForRtp(messages, rtpTimestamp, slack = 1) {
     }
   }
   return best;
+}
+
+/**
+ * Calls onFrame(meta) for every frame the <video> presents (requestVideoFrameCallback's
+ * metadata, with its rtpTimestamp) until done() says so; where the browser lacks the callback,
+ * once with null when it starts playing (frames play, overlays cannot be matched).
+ */
+export function watchVideoFrames(video, onFrame, done) {
+  if (typeof video.requestVideoFrameCallback !== 'function') {
+    video.addEventListener('playing', () => onFrame(null), { once: true });
+    return;
+  }
+  const tick = (_now, meta) => {
+    if (done()) return;
+    onFrame(meta);
+    video.requestVideoFrameCallback(tick);
+  };
+  video.requestVideoFrameCallback(tick);
 }
 
 export class WebRtcTransport extends EventTarget {
@@ -150,18 +169,8 @@ export class WebRtcTransport extends EventTarget {
   }
 
   watchFrames() {
-    const v = this.video;
-    if (typeof v.requestVideoFrameCallback !== 'function') {
-      // Without it there is no rtpTimestamp: frames still play, overlays cannot be matched.
-      v.addEventListener('playing', () => this.onFrame(null), { once: true });
-      return;
-    }
-    const tick = (_now, meta) => {
-      if (this.state === 'stopped' || this.state === 'failed') return;
-      this.onFrame(meta);
-      v.requestVideoFrameCallback(tick);
-    };
-    v.requestVideoFrameCallback(tick);
+    watchVideoFrames(this.video, (meta) => this.onFrame(meta),
+      () => this.state === 'stopped' || this.state === 'failed');
   }
 
   onFrame(meta) {
