@@ -68,4 +68,10 @@ if(SCORPION_BROWSER_TESTS)
            COMMAND ${SCORPION_NODE} --test --test-reporter=spec ${CMAKE_CURRENT_SOURCE_DIR}/webrtc-console.test.mjs)
   set_tests_properties(browser.webrtc_console PROPERTIES LABELS browser TIMEOUT 180
     RESOURCE_LOCK chromium ENVIRONMENT "SCORPIOND=$<TARGET_FILE:scorpiond>")
+  # Through a real topside Janus on a veth pair in a network namespace the script makes (and
+  # removes whatever happens); skipped, saying why, only where namespaces cannot be made.
+  add_test(NAME browser.topside COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/topside-netns.sh)
+  set_tests_properties(browser.topside PROPERTIES LABELS browser TIMEOUT 200 SKIP_RETURN_CODE 77
+    RESOURCE_LOCK chromium
+    ENVIRONMENT "SCORPIOND=$<TARGET_FILE:scorpiond>;SCORPION_ARTIFACTS=${CMAKE_BINARY_DIR}/artifacts")
 endif()
