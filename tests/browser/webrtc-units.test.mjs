@@ -46,3 +46,28 @@ test('topside: watched only where the vehicle says Janus is up and has the camer
   assert.equal(chooseTransport('topside', true), 'webrtc');
   assert.equal(chooseTransport('topside', false), 'mjpeg');
 });
+
+test('topside: the per-viewer RTP offset Janus adds is found from the spacing, and only then', async () => {
+  const { RtpOffsetEstimator } = await import('../../web/js/topside.js');
+  // Irregular frame times (a renderer under load), the vehicle's clock; Janus's is 9e6 less
+  // (mod 2^32); the detections cover every other frame and arrive late.
+  let t = 9_000_000;
+  const vehicle = [];
+  for (let i = 0; i < 30; i++) vehicle.push((t += 6000 + ((i * 7919) % 1700)));
+  const e = new RtpOffsetEstimator();
+  const janus = (v) => (v - 9_000_000 + 2 ** 32) % 2 ** 32;
+  for (const v of vehicle.slice(0, 2)) e.addFrame(janus(v));
+  e.addDetection(vehicle[0]);
+  assert.equal(e.map(janus(vehicle[1])), null); // one match says nothing yet
+  for (let i = 2; i < vehicle.length; i++) {
+    e.addFrame(janus(vehicle[i]));
+    if (i % 2 === 0) e.addDetection(vehicle[i - 2]);
+  }
+  assert.equal(e.map(janus(vehicle[20])), vehicle[20]);
+  assert.equal(e.map(5), (5 + 9_000_000) % 2 ** 32);
+  // Evenly spaced frames give no unique answer: no offset rather than a wrong one.
+  const even = new RtpOffsetEstimator();
+  for (let i = 0; i < 30; i++) even.addFrame(i * 6000);
+  for (let i = 0; i < 30; i += 2) even.addDetection(1_000_000 + i * 6000);
+  assert.equal(even.map(0), null);
+});

@@ -2,7 +2,8 @@
 // vehicle pushes each camera's H.264 once to Janus's streaming plugin; this side watches that
 // mountpoint with Debian's janus.js (served by scorpiond at /vendor/janus-gateway/janus.js).
 // Same events as WebRtcTransport: `connected` with the first frame, `frame` with
-// requestVideoFrameCallback's rtpTimestamp (Janus relays the vehicle's RTP time), `fallback`
+// requestVideoFrameCallback's rtpTimestamp (on Janus's per-viewer clock: RtpOffsetEstimator
+// below maps it back onto the vehicle's, which the detections' rtp_ts use), `fallback`
 // when Janus cannot be reached, refuses, or shows nothing within `timeoutMs`.
 
 import { watchVideoFrames } from './webrtc.js';
@@ -164,5 +165,72 @@ export class TopsideTransport extends EventTarget {
     this.handle = null;
     this.janus = null;
     if (this.video) this.video.srcObject = null;
+  }
+}
+
+const WRAP = 2 ** 32;
+
+/**
+ * Janus's streaming plugin restarts each viewer's RTP clock (its timestamps are the vehicle's
+ * minus a per-viewer constant), so a frame's rtpTimestamp no longer equals its detections'
+ * rtp_ts. The constant is found from the spacing: the offset that lines up the most recent
+ * frames with the most recent detections (at least `minMatches` of them, within one tick, and
+ * clearly better than any other offset) is the one; the frames' irregular spacing makes it
+ * unique. Pure (numbers in, numbers out).
+ */
+export class RtpOffsetEstimator {
+  constructor({ keep = 40, minMatches = 4 } = {}) {
+    this.keep = keep;
+    this.minMatches = minMatches;
+    this.frames = [];
+    this.detections = [];
+    this.offset = null;
+  }
+
+  addFrame(ts) {
+    if (!Number.isFinite(ts)) return;
+    this.frames.push(ts);
+    if (this.frames.length > this.keep) this.frames.shift();
+  }
+
+  addDetection(ts) {
+    if (!Number.isFinite(ts)) return;
+    this.detections.push(ts);
+    if (this.detections.length > this.keep) this.detections.shift();
+    if (this.offset === null) this.solve();
+  }
+
+  /** The vehicle's RTP time of a frame from Janus, or null while the offset is unknown. */
+  map(ts) {
+    if (this.offset === null || !Number.isFinite(ts)) return null;
+    return (ts + this.offset) % WRAP;
+  }
+
+  solve() {
+    const dets = new Set(this.detections);
+    const hit = (v) => dets.has(v) || dets.has((v + 1) % WRAP) || dets.has((v + WRAP - 1) % WRAP);
+    const score = new Map();
+    for (const d of this.detections) {
+      for (const f of this.frames) {
+        const off = (((d - f) % WRAP) + WRAP) % WRAP;
+        if (score.has(off)) continue;
+        let n = 0;
+        for (const g of this.frames) if (hit((g + off) % WRAP)) n++;
+        score.set(off, n);
+      }
+    }
+    let best = null;
+    let bestN = 0;
+    let second = 0;
+    for (const [off, n] of score) {
+      if (n > bestN) {
+        if (best === null || Math.abs(off - best) > 1) second = bestN;
+        best = off;
+        bestN = n;
+      } else if (n > second && Math.abs(off - best) > 1) {
+        second = n;
+      }
+    }
+    if (best !== null && bestN >= this.minMatches && bestN >= 2 * second) this.offset = best;
   }
 }

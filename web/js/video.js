@@ -6,7 +6,7 @@
 import { DetectionList, Highlight } from './detection-list.js';
 import { DetectionStore, OverlayToggles, drawDetections } from './overlay.js';
 import { MjpegReader } from './video-mjpeg.js';
-import { TopsideTransport, topsideMount } from './topside.js';
+import { RtpOffsetEstimator, TopsideTransport, topsideMount } from './topside.js';
 import { WebRtcTransport, chooseTransport, detectionsForRtp } from './webrtc.js';
 
 // What the path badge on a view says for each way the picture can come.
@@ -113,12 +113,16 @@ export class VideoView {
       ? new TopsideTransport({ mount, video })
       : new WebRtcTransport({ client: this.client, camera: camera.id, video });
     this.webrtc = t;
+    // Through Janus the frames' RTP clock is the vehicle's minus a constant, learnt here.
+    this.rtpOffset = mount ? new RtpOffsetEstimator() : null;
     t.addEventListener('connected', (e) => {
       this.el.dataset.firstFrameMs = String(Math.round(e.detail.firstFrameMs));
     });
     t.addEventListener('frame', (e) => {
       this.frames++;
-      this.rtpTs = e.detail.rtpTimestamp ?? null;
+      const raw = e.detail.rtpTimestamp ?? null;
+      this.rtpOffset?.addFrame(raw);
+      this.rtpTs = this.rtpOffset ? this.rtpOffset.map(raw) : raw;
       this.el.dataset.frames = String(this.frames);
       if (this.rtpTs !== null) this.el.dataset.rtpTs = String(this.rtpTs);
       // The frame's seq is known through its detections (same rtp_ts), when it has any.
@@ -349,6 +353,7 @@ export class VideoPanel {
     this.store.add(msg);
     if (this.store.classes.size + this.store.detectors.size !== before) this.renderToggles();
     for (const v of [this.main, this.small]) {
+      if (v.camera?.id === msg.camera) v.rtpOffset?.addDetection(msg.rtp_ts);
       if (v.camera?.id === msg.camera && (v.webrtc ? v.rtpTs !== null : v.seq === msg.seq)) v.redrawOverlay();
     }
   }
