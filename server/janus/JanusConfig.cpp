@@ -145,7 +145,7 @@ std::string janus_keys_reference() {
          "      one HTTP request to Janus gives up after this long\n"
          "  janus.retry_max_s (number, 0.5 to 600, default 10)\n"
          "      while Janus is unreachable it is tried again after 0.5 s, doubling up to this\n"
-         "  janus.cameras.<id> (object {port, mountpoint_id})\n"
+         "  janus.cameras (object of cameras by id, each {port, mountpoint_id}, default {})\n"
          "      a camera pushed as RTP (H.264, pt 96) to rtp_host:port, served by mountpoint "
          "mountpoint_id\n";
 }
