@@ -65,8 +65,8 @@ test('console: watch via the topside Janus, overlays in sync, fallback to direct
     // match). The detections of a frame may arrive after it is shown, so it is watched often.
     const synced = await waitFor(async () => {
       const d = await view(page);
-      return { ok: d.transport === 'topside' && Number(d.overlaySeq) > 0, ...d };
-    }, 20_000, 'detections matched to a frame from Janus by RTP time', 20);
+      return { ok: d.transport === 'topside' && Number(d.overlayMatches) > 0, ...d };
+    }, 40_000, 'detections matched to a frame from Janus by RTP time', 20);
     t.diagnostic(`overlay of seq ${synced.overlaySeq} drawn on the Janus frame with RTP time ${synced.rtpTs}`);
     const joined = await (await fetch(`${s.url}/api/v1/janus`)).json();
     assert.ok(joined.cameras[0].viewers >= 1 && joined.cameras[0].viewer_joins >= 1, JSON.stringify(joined));

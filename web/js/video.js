@@ -219,6 +219,8 @@ export class VideoView {
     const n = drawDetections(this.overlayCanvas.getContext('2d'), msg, this.toggles,
       this.overlayCanvas.width, this.overlayCanvas.height, this.highlight);
     this.el.dataset.overlaySeq = msg ? String(msg.seq) : '';
+    // How often a frame has found its own detections (for the tests: sync proven, not sampled).
+    if (msg) this.el.dataset.overlayMatches = String((this.overlayMatches = (this.overlayMatches ?? 0) + 1));
     this.el.dataset.overlayDrawn = String(n);
     // How many drawn objects the detection list's highlight picked (0 or 1).
     this.el.dataset.overlayHighlighted = String(
