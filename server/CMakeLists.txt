@@ -48,7 +48,14 @@ add_library(scorpion_server STATIC
   auth/SessionTokens.cpp
   alerts/AlertBook.cpp
   alerts/AlertsConfig.cpp
-  faults/FaultService.cpp)
+  faults/FaultService.cpp
+  janus/HttpUrl.cpp
+  janus/JanusApi.cpp
+  janus/JanusConfig.cpp
+  janus/JanusHttpTransport.cpp
+  janus/JanusMountpoints.cpp
+  janus/JanusService.cpp
+  janus/RetryBackoff.cpp)
 target_include_directories(scorpion_server PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(scorpion_server PUBLIC BOOST_ASIO_SEPARATE_COMPILATION
                            BOOST_BEAST_SEPARATE_COMPILATION BOOST_ASIO_NO_DEPRECATED)
@@ -78,9 +85,10 @@ target_link_libraries(scorpion_cli PUBLIC scorpion_server scorpion_scenario PRIV
 target_sources(scorpion_cli PRIVATE tools/CliArgs.cpp tools/DatasetTruthSource.cpp
                tools/EvalCommand.cpp tools/SynthCommand.cpp tools/MavlinkCommand.cpp
                tools/UserCommand.cpp
-               tools/SensorsCommand.cpp tools/CalibrateCommand.cpp tools/MeasureCommand.cpp)
+               tools/SensorsCommand.cpp tools/CalibrateCommand.cpp tools/MeasureCommand.cpp
+               tools/StitchCommand.cpp)
 target_link_libraries(scorpion_cli PUBLIC scorpion_sim_dataset scorpion_perception_eval
-                      scorpion_calibration scorpion_measure)
+                      scorpion_calibration scorpion_measure scorpion_photosphere)
 
 add_executable(scorpion tools/scorpion_main.cpp)
 target_link_libraries(scorpion PRIVATE scorpion_cli scorpion_warnings)
