@@ -45,10 +45,12 @@ test('the T stem measured on the live front camera against its plate', async () 
   await client.hello('observer', 'measure-test');
   const validate = openapiValidators().Measurement;
   let result = null;
+  // The vehicle sinks from the surface after start-up: the plate comes into the front camera's
+  // view once it is deep enough (a few seconds; longer on a loaded machine).
   for (let attempt = 0; attempt < 5 && !result; attempt++) {
     const at = client.mark();
     const m = await client.next((x) => x.type === 'detections' && x.camera === 'front' &&
-      x.objects.some((o) => o.detector === 'truth' && o.cls === 'marker_red_T'), 5000, { fromIndex: at });
+      x.objects.some((o) => o.detector === 'truth' && o.cls === 'marker_red_T'), 20000, { fromIndex: at });
     const plate = m.objects.find((o) => o.detector === 'truth' && o.cls === 'marker_red_T');
     const c = clicks(plate.bbox);
     const r = await rest(srv.url, 'POST', '/measure', {
