@@ -99,11 +99,23 @@ void VehicleGateway::pilot_lost() {
 
 void VehicleGateway::raise_alert(vehicle::safety::AlertSeverity sev, std::string_view code,
                                  std::string_view message) {
+  raise(sev, code, message, /*condition=*/false, /*active=*/true);
+}
+
+void VehicleGateway::raise_condition(vehicle::safety::AlertSeverity sev, std::string_view code,
+                                     std::string_view message, bool active) {
+  raise(sev, code, message, /*condition=*/true, active);
+}
+
+void VehicleGateway::raise(vehicle::safety::AlertSeverity sev, std::string_view code,
+                           std::string_view message, bool condition, bool active) {
   ControlEvent e;
   e.kind = ControlEvent::Kind::kAlert;
   e.t_mono_ns = clock_.now_mono_ns();
   e.t_utc_us = clock_.now_utc_us();
   e.severity = sev;
+  e.condition = condition;
+  e.alert_active = active;
   e.set_code(code);
   e.set_message(message);
   dispatch(e, 0);

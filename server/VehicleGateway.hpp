@@ -60,9 +60,12 @@ class VehicleGateway {
   [[nodiscard]] const alerts::AlertBook& alerts() const { return alerts_; }
   // The pilot acknowledges a critical alert: every console is told (its sound stops).
   std::optional<proto::FieldError> acknowledge_alert(std::uint64_t alert_id, const std::string& by);
-  // Raise an alert from the network side (same ids and history as the loop's alerts).
+  // Raise an alert from the network side (same ids and history as the loop's alerts): a
+  // one-off event, or a condition kept in force until it is raised again with active false.
   void raise_alert(vehicle::safety::AlertSeverity sev, std::string_view code,
                    std::string_view message);
+  void raise_condition(vehicle::safety::AlertSeverity sev, std::string_view code,
+                       std::string_view message, bool active);
 
   void on_event(Listener l) { listener_ = std::move(l); }
   void on_pilot(PilotListener l) { pilot_listener_ = std::move(l); }
@@ -74,6 +77,8 @@ class VehicleGateway {
  private:
   void poll();
   void dispatch(const vehicle::control::ControlEvent& e, std::uint64_t seq);
+  void raise(vehicle::safety::AlertSeverity sev, std::string_view code, std::string_view message,
+             bool condition, bool active);
 
   vehicle::control::ControlLoop& loop_;
   const vehicle::core::Clock& clock_;

@@ -1,6 +1,8 @@
 #include "server/video/VideoService.hpp"
 
 #include <boost/asio/post.hpp>
+#include <cmath>
+#include <cstdio>
 #include <iostream>
 
 #include "proto/ServerMessages.hpp"
@@ -8,6 +10,7 @@
 #include "server/VehicleGateway.hpp"
 #include "server/WsHub.hpp"
 #include "server/video/MjpegSession.hpp"
+#include "vehicle/core/Euler.hpp"
 
 namespace scorpion::server::video {
 
@@ -53,7 +56,8 @@ VideoService::VideoService(net::io_context& ioc, WsHub& hub, VehicleGateway& gat
       calibration_(std::move(calibration_dir)),
       gateway_(gateway),
       clock_(clock),
-      cameras_(cameras) {}
+      cameras_(cameras),
+      freeze_timer_(ioc) {}
 
 VideoService::~VideoService() {
   stop();
@@ -99,7 +103,58 @@ void VideoService::start(const std::vector<vehicle::media::capture::CameraConfig
       });
     });
     pipe->start();
+    vehicle::media::capture::FreezeDetector::Config fc;
+    // A raw sensor's noise changes every frame: a picture that stands still for 10 s is hung.
+    // (Not for H.264 cameras, whose skipped blocks repeat a still scene exactly, nor for test
+    // patterns, recordings and the noiseless renderer: for them only the motion rule.)
+    if (cfg.kind == vehicle::media::capture::CameraKind::kV4l2 ||
+        cfg.kind == vehicle::media::capture::CameraKind::kLibcamera) {
+      fc.static_s = 10.0;
+    }
+    freeze_.emplace(cfg.id, vehicle::media::capture::FreezeDetector(fc));
   }
+  watch_pictures();
+}
+
+void VideoService::watch_pictures() {
+  vehicle::control::ControlSnapshot snap;
+  vehicle::media::capture::FreezeDetector::Pose pose;
+  if (gateway_.snapshot(snap)) {
+    const auto& st = snap.state;
+    if (st.position_valid) {
+      pose.north_m = st.position_ned[0];
+      pose.east_m = st.position_ned[1];
+    }
+    pose.down_m = st.depth_m;
+    pose.heading_deg = vehicle::core::euler_zyx_from_quaternion(st.attitude_wxyz)[2] * 180.0 / M_PI;
+  }
+  const std::int64_t now = clock_.now_mono_ns();
+  for (const auto& feed : feeds_) {
+    auto* pipe = feed->pipeline();
+    const auto it = freeze_.find(feed->id());
+    if (pipe == nullptr || it == freeze_.end()) continue;
+    auto& det = it->second;
+    const auto change = det.update(now, pipe->counters().captured, pipe->newest_signature(), pose);
+    const std::string code = "camera_frozen_" + feed->id();
+    if (change == vehicle::media::capture::FreezeDetector::Change::kFroze) {
+      char unchanged[32];
+      std::snprintf(unchanged, sizeof unchanged, "%.1f", det.unchanged_s(now));
+      const std::string msg = "camera '" + feed->id() + "' shows a frozen picture (unchanged for " +
+                              unchanged +
+                              " s while frames keep coming): do not fly on it; switch to the other "
+                              "camera and check the camera's cable and driver";
+      std::cerr << "scorpiond: " << msg << std::endl;
+      gateway_.raise_condition(AlertSeverity::kWarning, code, msg, true);
+    } else if (change == vehicle::media::capture::FreezeDetector::Change::kThawed) {
+      gateway_.raise_condition(AlertSeverity::kInfo, code,
+                               "camera '" + feed->id() + "' shows a live picture again", false);
+    }
+  }
+  freeze_timer_.expires_after(std::chrono::milliseconds(200));
+  std::weak_ptr<bool> alive = alive_;
+  freeze_timer_.async_wait([this, alive](error_code ec) {
+    if (!ec && !alive.expired()) watch_pictures();
+  });
 }
 
 bool VideoService::set_camera_fault(const std::string& id, bool lost, bool on) {
@@ -138,6 +193,7 @@ bool VideoService::attach_mjpeg(const std::shared_ptr<CameraFeed>& feed, std::st
 
 void VideoService::stop() {
   alive_.reset();
+  freeze_timer_.cancel();
   for (auto& w : viewers_) {
     if (auto v = w.lock()) v->shutdown();
   }

@@ -11,6 +11,7 @@
 #include "server/video/CameraFeed.hpp"
 #include "vehicle/core/Clock.hpp"
 #include "vehicle/media/CameraSet.hpp"
+#include "vehicle/media/capture/FreezeDetector.hpp"
 #include "vehicle/sim/camera/SyntheticFeed.hpp"
 #include "vehicle/sim/camera/SyntheticViewFactory.hpp"
 
@@ -64,6 +65,8 @@ class VideoService {
   bool attach_mjpeg(const std::shared_ptr<CameraFeed>& feed, std::string& error);
   void snapshot(const Request& req, const std::shared_ptr<CameraFeed>& feed, bool overlay,
                 Respond respond);
+  // Five times a second: does any camera that still sends frames show a frozen picture?
+  void watch_pictures();
 
   net::io_context& ioc_;
   WsHub& hub_;
@@ -73,6 +76,8 @@ class VideoService {
   vehicle::media::CameraSet& cameras_;
   std::vector<std::shared_ptr<CameraFeed>> feeds_;
   std::vector<std::weak_ptr<MjpegSession>> viewers_;  // closed by stop()
+  net::steady_timer freeze_timer_;
+  std::map<std::string, vehicle::media::capture::FreezeDetector> freeze_;  // by camera id
   std::shared_ptr<bool> alive_ = std::make_shared<bool>(true);
 };
 

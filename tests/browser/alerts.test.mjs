@@ -27,6 +27,7 @@ test('a leak on three screens with sound, acknowledged by the pilot; instructor;
   await mkdir(ARTIFACTS, { recursive: true });
   const srv = await startServer();
   const origin = `http://${HOST}:${srv.port}`;
+  const observerOrigin = `http://127.0.0.1:${srv.port}`;
   const context = await launchChromium(dir, { width: 1366, height: 768 }, ['--autoplay-policy=no-user-gesture-required']);
   const problems = [];
   const watch = (page, who) => {
@@ -45,7 +46,9 @@ test('a leak on three screens with sound, acknowledged by the pilot; instructor;
       const p = await context.newPage();
       watch(p, `observer ${w}x${h}`);
       await p.setViewportSize({ width: w, height: h });
-      await p.goto(`${origin}/?role=observer&video=mjpeg`);
+      // Another host name than the pilot's: Chromium's six connections per host are then not
+      // all held by the three pages' MJPEG streams, and the pilot's REST calls get through.
+      await p.goto(`${observerOrigin}/?role=observer&video=mjpeg`);
       observers.push(p);
     }
     const pages = [pilot, ...observers];
@@ -106,11 +109,18 @@ test('a leak on three screens with sound, acknowledged by the pilot; instructor;
       return { ok: s.json.faults.find((f) => f.name === 'depth_frozen').active === true };
     }, 5000, 'depth_frozen in force after the panel injected it');
     await pilot.waitForSelector('#alert-slot .alert-banner.sev-warning[data-code="depth_frozen"]', { timeout: 8000 });
+    // The panel shows it in force: its row marked, Clear enabled, the note naming it.
+    await pilot.waitForSelector(`${row}.active`, { timeout: 10_000 });
+    assert.equal(await pilot.isEnabled(`${row} .fault-clear`), true);
+    assert.match(await pilot.textContent('#panel-instructor .instructor-note'),
+      /in force: depth_frozen|inject depth_frozen: done/);
     await pilot.screenshot({ path: path.join(ARTIFACTS, 'instructor-1366x768.png') });
     await pilot.screenshot({ path: path.join(REPO, 'docs/img/instructor.png') });
     assert.deepEqual(await layoutProblems(pilot), [], 'the instructor panel in the dock');
-    // Cleared over REST: the panel's own row state is not asserted yet (see docs/faults.md).
+    // Cleared over REST by someone else (a script): the panel follows (the fault_cleared event).
     assert.equal((await rest(srv.url, 'DELETE', '/sim/faults/depth_frozen')).status, 200);
+    await pilot.waitForSelector(`${row}:not(.active)`, { timeout: 10_000 });
+    assert.equal(await pilot.isEnabled(`${row} .fault-clear`), false);
     await pilot.waitForSelector('#alert-slot .alert-banner[data-code="depth_frozen"]', { state: 'detached', timeout: 8000 });
     // Observers see no instructor panel.
     for (const o of observers) assert.equal(await o.locator('#panel-instructor').count(), 0);

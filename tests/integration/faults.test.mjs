@@ -18,6 +18,19 @@ const config = path.join(dir, 'config.json');
 writeFileSync(config, JSON.stringify({ alerts: { repeat_s: 1 } }));
 const server = serverForFile(['--config', config]);
 
+// A pilot with its input streaming at rest (commands ids 1 and 2 used), armed in manual.
+async function armedPilot(name) {
+  const pilot = await server.client();
+  await pilot.hello('pilot', name);
+  const push = pushInput(pilot, [0, 0, 0, 0]);
+  await sleep(100);
+  pilot.send({ type: 'arm', id: 1 });
+  await pilot.next((m) => m.type === 'ack' && m.id === 1);
+  pilot.send({ type: 'set_mode', id: 2, mode: 'manual' });
+  await pilot.next((m) => m.type === 'ack' && m.id === 2);
+  return { pilot, push };
+}
+
 test('the catalogue lists every fault with its parameters, none in force', async () => {
   const r = await rest(server.url, 'GET', '/sim/faults');
   assert.equal(r.status, 200);
@@ -120,14 +133,7 @@ test('a leak reaches pilot and observer, repeats until the pilot acknowledges, a
 });
 
 test('a thruster failing under a pilot who drives is found and named; set_fault over /ws', async () => {
-  const pilot = await server.client();
-  await pilot.hello('pilot', 'driver');
-  const push = pushInput(pilot, [0, 0, 0, 0]);
-  await sleep(100);
-  pilot.send({ type: 'arm', id: 1 });
-  await pilot.next((m) => m.type === 'ack' && m.id === 1);
-  pilot.send({ type: 'set_mode', id: 2, mode: 'manual' });
-  await pilot.next((m) => m.type === 'ack' && m.id === 2);
+  const { pilot, push } = await armedPilot('driver');
   push.axes = [0, 0, 0, -0.6];
   await pilot.next((m) => m.type === 'telemetry' && Math.abs(m.thrusters[0].command_n) > 5);
   pilot.send({ type: 'set_fault', id: 3, fault: 'thruster_failure', params: { thruster: 0 } });
@@ -173,17 +179,96 @@ test('a camera that dies is reported and comes back without anything restarted b
   stream.close();
 });
 
-test('a frozen camera keeps sending the same picture', async () => {
+test('a frozen camera keeps sending the same picture, and moving the vehicle shows it up', async () => {
   const port = Number(new URL(server.url).port);
-  assert.equal((await rest(server.url, 'PUT', '/sim/faults/camera_frozen', { body: { camera: 'front' } })).status, 200);
+  const { pilot, push } = await armedPilot('turner');
+  const at = pilot.mark();
+  assert.equal((await rest(server.url, 'PUT', '/sim/faults/camera_frozen', { body: { camera: 'wide' } })).status, 200);
   await sleep(300);
-  const stream = openMjpeg(port, '/video/front.mjpg');
+  const stream = openMjpeg(port, '/video/wide.mjpg');
   await waitFor(async () => ({ ok: stream.parts.length >= 6 }), 5000, 'frames from the frozen camera');
   const last = stream.parts.slice(-4).map((p) => p.jpeg.toString('base64'));
   assert.ok(last.every((j) => j === last[0]), 'the same JPEG again and again');
+  // Still: a still scene may legitimately look the same, so nothing is said yet.
+  assert.equal(pilot.messages.slice(at).filter((m) => m.type === 'alert' && m.code === 'camera_frozen_wide').length, 0);
+  // The pilot slides sideways: the seabed at the bottom of the wide camera's picture does not
+  // follow, and the server says so. (The front camera sees open water from here: a noiseless
+  // render of it cannot show a freeze; docs/faults.md.)
+  push.axes = [0, 0, 0.8, 0];
+  const frozen = await pilot.next((m) => m.type === 'alert' && m.code === 'camera_frozen_wide' && m.active, 15000,
+    { fromIndex: at });
+  assert.equal(frozen.severity, 'warning');
+  assert.match(frozen.message, /camera 'wide' shows a frozen picture.*switch to the other camera/);
+  const list = await rest(server.url, 'GET', '/alerts');
+  assert.ok(list.json.active.some((a) => a.code === 'camera_frozen_wide'), 'in force over REST');
+  push.axes = [0, 0, 0, 0];
+  const c = pilot.mark();
   assert.equal((await rest(server.url, 'DELETE', '/sim/faults/camera_frozen')).status, 200);
+  const live = await pilot.next((m) => m.type === 'alert' && m.code === 'camera_frozen_wide' && !m.active, 5000,
+    { fromIndex: c });
+  assert.match(live.message, /live picture again/);
+  assert.equal((await rest(server.url, 'GET', '/alerts')).json.active.find((a) => a.code === 'camera_frozen_wide'),
+    undefined);
   stream.close();
+  pilot.send({ type: 'disarm', id: 3 });
+  await pilot.next((m) => m.type === 'ack' && m.id === 3);
+  push.stop();
+  pilot.ws.close();
 });
+
+// Each sensor, power and hull fault: injected over REST, its alert (code, severity, what to do)
+// on /ws and in force in GET /alerts, then cleared on both once the fault is repaired. Faults
+// that do not mask each other go in together to keep the test short. (The default vehicle has a
+// DVL and no USBL: usbl_dropout is proved in unit.control.FaultResponse on the usbl profile.)
+const sensorFaults = [
+  [
+    { fault: 'depth_frozen', code: 'depth_frozen', severity: 'warning', text: /has not changed.*check the depth sensor/ },
+    { fault: 'imu_drift', params: { rate_deg_per_min: 60 }, code: 'heading_drift', severity: 'warning',
+      text: /heading drifts against the gyro/ },
+    { fault: 'dvl_dropout', code: 'dvl_lost', severity: 'warning', text: /no bottom lock.*fly by hand/ },
+    { fault: 'voltage_sag', params: { sag_v: 1.5 }, code: 'low_voltage', severity: 'warning', text: /bus voltage low.*surface/ },
+    { fault: 'hull_heating', params: { rate_c_per_min: 120 }, code: 'hull_temperature', severity: 'warning',
+      text: /electronics at .* C: reduce thrust/ },
+  ],
+  [
+    { fault: 'depth_noisy', params: { sigma_m: 0.5 }, code: 'depth_noisy', severity: 'warning', text: /depth readings jump/ },
+    { fault: 'over_current', params: { extra_a: 30 }, code: 'current_unexplained', severity: 'warning',
+      text: /more than the thrusters explain/ },
+  ],
+];
+for (const [i, batch] of sensorFaults.entries()) {
+  test(`sensor, power and hull faults ${i + 1}: ${batch.map((f) => f.fault).join(', ')}`, async () => {
+    const obs = await server.client();
+    await obs.hello('observer', `sensors-${i}`);
+    const at = obs.mark();
+    for (const f of batch) {
+      const r = await rest(server.url, 'PUT', `/sim/faults/${f.fault}`, { body: f.params ? { params: f.params } : {} });
+      assert.equal(r.status, 200, `${f.fault}: ${JSON.stringify(r.json)}`);
+    }
+    // Each fault is repaired as soon as its alert is in: a hull that heats for the whole batch
+    // would take minutes to cool.
+    await Promise.all(batch.map(async (f) => {
+      const a = await obs.next((m) => m.type === 'alert' && m.code === f.code && m.active === true, 20000,
+        { fromIndex: at }).catch((e) => {
+        throw new Error(`${f.fault}: no ${f.code} alert (${e.message.slice(0, 200)})`);
+      });
+      assert.equal(a.severity, f.severity, `${f.code}: ${a.message}`);
+      assert.match(a.message, f.text, f.code);
+      const list = await rest(server.url, 'GET', '/alerts');
+      assert.ok(list.json.active.some((x) => x.code === f.code), `${f.code} in force over REST`);
+      const c = obs.mark();
+      assert.equal((await rest(server.url, 'DELETE', `/sim/faults/${f.fault}`)).status, 200);
+      const cleared = await obs.next((m) => m.type === 'alert' && m.code === f.code && m.active === false, 20000,
+        { fromIndex: c }).catch((e) => {
+        throw new Error(`${f.fault} repaired: ${f.code} not cleared (${e.message.slice(0, 200)})`);
+      });
+      assert.equal(cleared.severity, 'info', f.code);
+      const after = await rest(server.url, 'GET', '/alerts');
+      assert.equal(after.json.active.find((x) => x.code === f.code), undefined, `${f.code} cleared over REST`);
+    }));
+    obs.ws.close();
+  });
+}
 
 test('the tether drops: sockets cut, upgrades refused with the reason, then back by itself', async () => {
   const obs = await server.client();

@@ -19,7 +19,9 @@ add_library(scorpion_media STATIC
   capture/CameraKind.cpp
   capture/CameraPipeline.cpp
   capture/FrameIndex.cpp
+  capture/FrameSignature.cpp
   capture/FrameWatchdog.cpp
+  capture/FreezeDetector.cpp
   capture/I420Painter.cpp
   capture/LatestFrame.cpp
   capture/MappedI420.cpp

@@ -8,6 +8,7 @@
 #include "vehicle/media/FrameStamp.hpp"
 #include "vehicle/media/GstElements.hpp"
 #include "vehicle/media/capture/CameraHints.hpp"
+#include "vehicle/media/capture/FrameSignature.hpp"
 #include "vehicle/media/capture/MappedI420.hpp"
 
 namespace scorpion::vehicle::media::capture {
@@ -144,17 +145,26 @@ GstPadProbeReturn CameraPipeline::on_raw_buffer(GstPad* pad, GstPadProbeInfo* in
     MappedI420 m(pad, buf);
     if (m.ok()) {
       const auto v = m.view();
+      self->store_signature(FrameSignature::of(v));  // before the stamp changes every frame
       if (self->cfg_.stamp_capture_time) {
         FrameStamp::capture_time().draw(v, static_cast<std::uint32_t>(fi.t_capture_utc_us / 1000));
       } else {
         FrameStamp::seq().draw(v, static_cast<std::uint32_t>(fi.seq));
       }
     }
+  } else {
+    MappedI420 m(pad, buf, GST_MAP_READ);
+    if (m.ok()) self->store_signature(FrameSignature::of(m.view()));
   }
   self->index_.add(rec);
   ++self->captured_;
   self->last_frame_ns_ = self->clock_.now_mono_ns();
   return GST_PAD_PROBE_OK;
+}
+
+void CameraPipeline::store_signature(const FrameSignature& s) {
+  texture_ = s.texture;
+  signature_ = s.hash;
 }
 
 std::vector<image::Detection> CameraPipeline::overlay_detections(std::uint64_t pts_ns) {

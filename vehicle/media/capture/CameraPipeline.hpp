@@ -17,6 +17,7 @@
 #include "vehicle/media/CameraTap.hpp"
 #include "vehicle/media/capture/CameraConfig.hpp"
 #include "vehicle/media/capture/FrameIndex.hpp"
+#include "vehicle/media/capture/FrameSignature.hpp"
 #include "vehicle/media/capture/FrameWatchdog.hpp"
 #include "vehicle/media/capture/PipelineDescription.hpp"
 #include "vehicle/sim/camera/SyntheticFeed.hpp"
@@ -101,6 +102,10 @@ class CameraPipeline {
   }
   // The seq of the newest frame through raw_tee (0 before the first).
   [[nodiscard]] std::uint64_t newest_seq() const { return seq_.load(); }
+  // The newest frame's FrameSignature (hash 0 before the first): a frozen picture keeps it.
+  [[nodiscard]] FrameSignature newest_signature() const {
+    return {signature_.load(), texture_.load()};
+  }
   [[nodiscard]] const core::Clock& clock() const { return clock_; }
   // A synthetic camera's ground truth by frame PTS (see frame_for_pts); nullptr for others.
   [[nodiscard]] std::shared_ptr<const sim::camera::GroundTruthLog> truth() const;
@@ -120,6 +125,7 @@ class CameraPipeline {
   [[nodiscard]] std::string where() const;  // "camera 'front' (v4l2 /dev/video0)"
   [[nodiscard]] std::string hint() const;   // what to check for this kind
   std::int64_t capture_time_mono(GstBuffer* buf) const;
+  void store_signature(const FrameSignature& s);
 
   CameraConfig cfg_;
   const core::Clock& clock_;
@@ -140,6 +146,8 @@ class CameraPipeline {
 
   std::atomic<std::uint64_t> seq_{0};
   std::atomic<std::uint64_t> captured_{0};
+  std::atomic<std::uint64_t> signature_{0};
+  std::atomic<double> texture_{0};
   std::atomic<std::int64_t> last_frame_ns_{0};
   std::atomic<bool> running_{false};
   std::atomic<bool> playing_{false};
