@@ -21,7 +21,9 @@ const server = serverForFile(['--config', config]);
 // A pilot with its input streaming at rest (commands ids 1 and 2 used), armed in manual.
 async function armedPilot(name) {
   const pilot = await server.client();
-  await pilot.hello('pilot', name);
+  // The previous test's pilot may still be leaving the seat: ask again until it is ours.
+  await waitFor(async () => ({ ok: (await pilot.hello('pilot', name)).role === 'pilot' }), 5000,
+    `the pilot's seat for ${name}`, 100);
   const push = pushInput(pilot, [0, 0, 0, 0]);
   await sleep(100);
   pilot.send({ type: 'arm', id: 1 });
@@ -129,7 +131,7 @@ test('a leak reaches pilot and observer, repeats until the pilot acknowledges, a
   const after = await rest(server.url, 'GET', '/alerts');
   assert.equal(after.json.active.find((a) => a.code === 'leak'), undefined);
   push.stop();
-  pilot.ws.close(); // the seat is free for the next test's pilot
+  await pilot.close(); // the seat is free for the next test's pilot
 });
 
 test('a thruster failing under a pilot who drives is found and named; set_fault over /ws', async () => {
@@ -149,7 +151,7 @@ test('a thruster failing under a pilot who drives is found and named; set_fault 
   pilot.send({ type: 'disarm', id: 6 });
   await pilot.next((m) => m.type === 'ack' && m.id === 6);
   push.stop();
-  pilot.ws.close();
+  await pilot.close();
 });
 
 test('an observer cannot inject faults', async () => {
@@ -213,7 +215,7 @@ test('a frozen camera keeps sending the same picture, and moving the vehicle sho
   pilot.send({ type: 'disarm', id: 3 });
   await pilot.next((m) => m.type === 'ack' && m.id === 3);
   push.stop();
-  pilot.ws.close();
+  await pilot.close();
 });
 
 // Each sensor, power and hull fault: injected over REST, its alert (code, severity, what to do)

@@ -184,6 +184,8 @@ export function pushInput(client, axes, hz = 50, startSeq = 1) {
   const send = () => client.send({ type: 'input', seq: seq++, t_client_ms: Date.now(), axes, buttons: new Array(17).fill(0) });
   send();
   const timer = setInterval(send, 1000 / hz);
+  // A test that fails before its stop() must not keep the file running until ctest's timeout.
+  timer.unref();
   return {
     stop: () => clearInterval(timer),
     get seq() {
