@@ -44,6 +44,14 @@ GstElement* GstElements::leaky_queue(int max_buffers) {
                         {"max-size-time", "0"}});
 }
 
+GstElement* GstElements::h264_payloader() {
+  return make("rtph264pay", {{"config-interval", "-1"},
+                             {"pt", "96"},
+                             {"mtu", "1200"},
+                             {"aggregate-mode", "zero-latency"},
+                             {"timestamp-offset", "0"}});
+}
+
 GstElement* GstElements::newest_sample_sink(OnSample on_sample, gpointer user) {
   GstElement* sink = make("appsink", {{"drop", "true"},
                                       {"max-buffers", "1"},

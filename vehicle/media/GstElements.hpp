@@ -25,6 +25,10 @@ class GstElements {
   // A queue that keeps at most max_buffers and drops the oldest beyond: it gives a branch its
   // own streaming thread, and whatever is slow behind it drops frames there, never upstream.
   static GstElement* leaky_queue(int max_buffers);
+  // The H.264 RTP payloader every viewer path uses (WebRTC peers, the topside Janus): pt 96,
+  // packetization-mode 1, SPS/PPS before every IDR so any keyframe starts a decoder, STAP-A
+  // without waiting for the next frame, timestamps from the buffers' running time.
+  static GstElement* h264_payloader();
   // An appsink that keeps only the newest sample (no clock sync, no preroll) and calls
   // on_sample(sink, user) on the streaming thread for each one.
   using OnSample = GstFlowReturn (*)(GstElement* sink, gpointer user);

@@ -12,13 +12,8 @@ RtpPush::RtpPush(GstElement* pipeline, H264Encoder& encoder, Target target,
     : encoder_(encoder), target_(std::move(target)) {
   // Ten frames of slack: a stalled network stack drops this stream's oldest frames only.
   GstElement* queue = GstElements::leaky_queue(10);
-  // What Janus's RTP mountpoint is told to expect: pt 96, packetization-mode 1 (FU-A/STAP-A),
-  // SPS/PPS before every IDR so a viewer joining at any keyframe can decode.
-  GstElement* pay = GstElements::make("rtph264pay", {{"config-interval", "-1"},
-                                                     {"pt", "96"},
-                                                     {"mtu", "1200"},
-                                                     {"aggregate-mode", "zero-latency"},
-                                                     {"timestamp-offset", "0"}});
+  // What Janus's RTP mountpoint is told to expect (GstElements::h264_payloader).
+  GstElement* pay = GstElements::h264_payloader();
   const std::string port = std::to_string(target_.port);
   // sync=false: frames leave as soon as they are encoded; async=false: the sink never holds up
   // the camera's state changes.

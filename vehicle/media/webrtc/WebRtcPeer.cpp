@@ -41,13 +41,7 @@ std::shared_ptr<WebRtcPeer> WebRtcPeer::create(std::uint64_t id, GstElement* pip
   std::shared_ptr<WebRtcPeer> p(new WebRtcPeer(id, std::move(callbacks)));
   // Ten frames of slack, then the oldest go: a stalled viewer costs its own picture only.
   GstElement* queue = GstElements::leaky_queue(10);
-  // config-interval=-1: SPS/PPS in front of every IDR, so any keyframe starts the decoder.
-  // aggregate-mode=zero-latency: STAP-A without waiting for the next frame.
-  GstElement* pay = GstElements::make("rtph264pay", {{"config-interval", "-1"},
-                                                     {"pt", "96"},
-                                                     {"mtu", "1200"},
-                                                     {"aggregate-mode", "zero-latency"},
-                                                     {"timestamp-offset", "0"}});
+  GstElement* pay = GstElements::h264_payloader();
   GstElement* caps = GstElements::make(
       "capsfilter",
       {{"caps", "application/x-rtp,media=video,encoding-name=H264,payload=96,clock-rate=90000"}});
