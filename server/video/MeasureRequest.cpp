@@ -65,6 +65,14 @@ std::optional<MeasureRequest> MeasureRequest::parse(const std::string& body,
     return std::nullopt;
   }
   if (!read_pair(*points, "ref.points", r.reference, error)) return std::nullopt;
+  // Judged on the clicks, before refinement: two clicks this close give no scale, whatever
+  // the refiner later finds near them.
+  if ((r.reference.first - r.reference.second).norm() < kMinReferencePx) {
+    error = {"bad_value",
+             "ref.points are under 5 px apart: click the two ends of the reference, farther apart",
+             "ref.points"};
+    return std::nullopt;
+  }
   if (targets->empty()) {
     error = {"missing_field", "targets must hold at least one pair of points to measure",
              "targets"};

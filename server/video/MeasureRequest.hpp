@@ -14,6 +14,7 @@ namespace scorpion::server::video {
 // Pure, so every bad field is tested without a server.
 struct MeasureRequest {
   static constexpr std::size_t kMaxTargets = 64;
+  static constexpr double kMinReferencePx = 5;  // the Caliper's own floor, on the clicks
 
   std::string camera;
   vehicle::measure::PointPair reference;

@@ -1,14 +1,17 @@
 // The caliper over REST (POST /api/v1/measure) on the simulator's live render: the red T's
-// yellow plate (0.50 m a side, the scene's truth) is the reference, the T's stem (0.10 m wide,
-// its foot parallel to the plate's near edge and 6 cm beyond it) the target; clicks placed from
-// the truth's box are refined on the newest raw frame. The stem comes out 5-12 % short today
-// (the plate's near corners are not refined: the refiner reports a flat patch or stays on the
-// click, and the truth box's corners are not the plate's when the vehicle has yawed), more than
-// its stated sigma (2-3 %): the test bounds it at 15 % and docs/measurement.md says so. Then the
-// bad requests, each naming its field.
+// yellow plate (0.50 m a side, the scene's truth) is the reference, two edges of the T the
+// targets, each parallel to a plate edge and a few cm from it: the bar's far edge (0.36 m)
+// against the plate's far edge, the stem's foot (0.10 m) against its near edge. A pilot flies
+// the vehicle down and towards the plate first, as one would before measuring (from where it
+// floats after start-up the plate is 4.5 m away, its features a few pixels apart). The truth
+// detection carries the plate's corners as drawn (keypoints); a person clicks a few pixels off
+// them, and the server refines every click on the newest raw frame. Then the bad requests,
+// each naming its field.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { Client, openapiValidators, schemaValidators, startServer, rest, sleep } from './lib/scorpiond.mjs';
+import {
+  Client, openapiValidators, pushInput, schemaValidators, startServer, rest, sleep, waitFor,
+} from './lib/scorpiond.mjs';
 
 let srv;
 
@@ -24,52 +27,137 @@ after(async () => {
   assert.equal(await srv.stop(), 0);
 });
 
-const kPlateM = 0.5;   // Scene::default_scene: marker 1, marker_red_T, size_m 0.5, yaw 0
-const kStemM = 0.1;    // DecalTexture: the stem spans -0.10 s .. 0.10 s across
-const kFootM = 0.06;   // and starts 0.38 s behind the centre: 0.06 m beyond the near edge
+const kPlateM = 0.5; // Scene::default_scene: marker 1, marker_red_T, size_m 0.5, yaw 0
+// DecalTexture, in the plate's own units (corners at +-1; s the size): the stem spans
+// -0.10 s .. 0.10 s across and its foot lies at -0.38 s; the bar spans -0.36 s .. 0.36 s across
+// and its far edge lies at 0.36 s.
+const kStemM = 0.1;
+const kFoot = [[-0.76, -0.2], [-0.76, 0.2]];
+const kBarM = 0.36;
+const kBarEdge = [[0.72, -0.72], [0.72, 0.72]];
 
-// Clicks from the truth's box of the T's plate (x0, y0, x1, y1): the near edge's two ends,
-// and the stem's foot estimated by its share of the plate; the refiner finds the corners.
-function clicks([x0, y0, x1, y1]) {
-  const xc = (x0 + x1) / 2, w = x1 - x0;
-  const footY = y1 - (kFootM / kPlateM) * (y1 - y0);
-  return {
-    ref: [[x0, y1], [x1, y1]],
-    stem: [[xc - (kStemM / kPlateM) * w / 2, footY], [xc + (kStemM / kPlateM) * w / 2, footY]],
+// The plane-to-image homography of the plate from its four drawn corners (keypoints 1..4 at
+// local (+1,-1), (+1,+1), (-1,+1), (-1,-1)), by the direct linear transform with h33 = 1.
+function homography(corners) {
+  const local = [[1, -1], [1, 1], [-1, 1], [-1, -1]];
+  const a = [], b = [];
+  local.forEach(([u, v], i) => {
+    const [x, y] = corners[i];
+    a.push([u, v, 1, 0, 0, 0, -u * x, -v * x]); b.push(x);
+    a.push([0, 0, 0, u, v, 1, -u * y, -v * y]); b.push(y);
+  });
+  for (let c = 0; c < 8; c++) { // Gauss-Jordan elimination with partial pivoting
+    let p = c;
+    for (let r = c + 1; r < 8; r++) if (Math.abs(a[r][c]) > Math.abs(a[p][c])) p = r;
+    [a[c], a[p]] = [a[p], a[c]]; [b[c], b[p]] = [b[p], b[c]];
+    for (let r = 0; r < 8; r++) {
+      if (r === c) continue;
+      const f = a[r][c] / a[c][c];
+      for (let k = c; k < 8; k++) a[r][k] -= f * a[c][k];
+      b[r] -= f * b[c];
+    }
+  }
+  const h = b.map((v, i) => v / a[i][i]);
+  return ([u, v]) => {
+    const w = h[6] * u + h[7] * v + 1;
+    return [(h[0] * u + h[1] * v + h[2]) / w, (h[3] * u + h[4] * v + h[5]) / w];
   };
 }
 
-test('the T stem measured on the live front camera against its plate', async () => {
+// Where a careful person clicks: within a couple of pixels of the point, never on it.
+const off = ([x, y], dx, dy) => [x + dx, y + dy];
+function clicks(keypoints) {
+  const corners = keypoints.slice(1, 5);
+  const toImage = homography(corners);
+  return {
+    near: [off(corners[3], 1.5, -1.0), off(corners[2], -1.0, 1.5)],
+    far: [off(corners[0], 1.0, 1.5), off(corners[1], -1.5, -1.0)],
+    stem: [off(toImage(kFoot[0]), -1.5, 1.0), off(toImage(kFoot[1]), 1.0, -1.5)],
+    bar: [off(toImage(kBarEdge[0]), 1.5, 1.0), off(toImage(kBarEdge[1]), -1.0, -1.5)],
+  };
+}
+
+test('the T measured on the live front camera against its plate', async () => {
+  // Compiled before the socket opens: compiling blocks node for seconds on a loaded machine,
+  // longer than the server's 1.5 s idle timeout, which would cut a socket left unanswered.
+  const validate = openapiValidators().Measurement;
   const client = new Client(srv.url, schemaValidators());
   await client.open();
-  await client.hello('observer', 'measure-test');
-  const validate = openapiValidators().Measurement;
+  const hello = await client.hello('pilot', 'measure-test');
+  assert.equal(hello.role, 'pilot');
+  const push = pushInput(client, [0, 0, 0, 0]);
+  client.send({ type: 'arm', id: 1 });
+  await client.next((m) => m.type === 'ack' && m.id === 1, 10000);
+  client.send({ type: 'set_mode', id: 2, mode: 'station_keep' });
+  await client.next((m) => m.type === 'ack' && m.id === 2, 10000);
+  // To 0.75 m above the seabed (5 m) and 1.85 m north: the 30-degree front camera then looks
+  // at the plate (3.5 m north) from 1.6 m. Sticks: axes[3] -1 forward, axes[1] +1 down.
+  const pose = () => client.messages.findLast((m) => m.type === 'telemetry')?.pose ?? { x: 0, z: 0 };
+  await waitFor(async () => {
+    const p = pose();
+    push.axes = [0, p.z < 4.2 ? 0.8 : 0, 0, p.x < 1.8 ? -0.6 : 0];
+    await sleep(100);
+    return { ok: p.z >= 4.2 && p.x >= 1.8, p };
+  }, 60000, 'the vehicle at the plate', 100);
+  push.axes = [0, 0, 0, 0];
+  await sleep(3000); // station keeping settles where the sticks let go
   let result = null;
-  // The vehicle sinks from the surface after start-up: the plate comes into the front camera's
-  // view once it is deep enough (a few seconds; longer on a loaded machine).
-  for (let attempt = 0; attempt < 5 && !result; attempt++) {
+  let plateSide = 0;
+  const tried = []; // what each attempt saw, for the failure message
+  const deadline = Date.now() + 60000;
+  while (Date.now() < deadline && !result) {
     const at = client.mark();
     const m = await client.next((x) => x.type === 'detections' && x.camera === 'front' &&
-      x.objects.some((o) => o.detector === 'truth' && o.cls === 'marker_red_T'), 20000, { fromIndex: at });
+      x.objects.some((o) => o.detector === 'truth' && o.cls === 'marker_red_T' &&
+        o.keypoints?.length === 5), Math.max(1000, deadline - Date.now()), { fromIndex: at })
+      .catch((e) => { throw new Error(`${tried.join('; ')}; then ${e.message.slice(0, 300)}`); });
     const plate = m.objects.find((o) => o.detector === 'truth' && o.cls === 'marker_red_T');
-    const c = clicks(plate.bbox);
-    const r = await rest(srv.url, 'POST', '/measure', {
-      body: { camera: 'front', ref: { points: c.ref, length_m: kPlateM }, targets: [c.stem] },
-    });
-    assert.equal(r.status, 200, JSON.stringify(r.json));
-    assert.ok(validate(r.json), JSON.stringify(validate.errors));
-    // The vehicle drifts a little: the frame measured must be the detection's or just after.
-    if (r.json.frame_seq - m.seq <= 2) result = r.json;
+    const [, c1, c2] = plate.keypoints;
+    plateSide = Math.hypot(c1[0] - c2[0], c1[1] - c2[1]);
+    if (plateSide < 120) {
+      tried.push(`seq ${m.seq}: far edge ${plateSide.toFixed(0)} px`);
+      await sleep(500);
+      continue;
+    }
+    const c = clicks(plate.keypoints);
+    const measure = async (ref, target) => {
+      const r = await rest(srv.url, 'POST', '/measure', {
+        body: { camera: 'front', ref: { points: ref, length_m: kPlateM }, targets: [target] },
+      });
+      assert.equal(r.status, 200, JSON.stringify(r.json));
+      assert.ok(validate(r.json), JSON.stringify(validate.errors));
+      return r.json;
+    };
+    const bar = await measure(c.far, c.bar);
+    const stem = await measure(c.near, c.stem);
+    // The vehicle drifts a little: the frames measured must be the detection's or just after.
+    if (bar.frame_seq - m.seq <= 2 && stem.frame_seq - m.seq <= 2) result = { bar, stem };
+    else tried.push(`seq ${m.seq}: measured on frames ${bar.frame_seq}, ${stem.frame_seq}`);
   }
+  push.stop();
   await client.close();
-  assert.ok(result, 'measured within two frames of the detection');
-  const t = result.targets[0];
-  for (const p of [t.a, t.b]) assert.equal(p.refinement, 'corner', JSON.stringify(p));
-  const err = t.length_m - kStemM;
-  assert.ok(t.sigma_m > 0 && t.sigma_m < 0.2 * kStemM, `sigma ${t.sigma_m} m`);
-  assert.ok(Math.abs(err) <= 0.15 * kStemM,
-    `stem ${t.length_m.toFixed(4)} m, truth ${kStemM} m, sigma ${t.sigma_m.toFixed(4)} m`);
-  assert.ok(result.plane_distance_m > 1 && result.plane_distance_m < 10, `${result.plane_distance_m} m`);
+  assert.ok(result, `measured within two frames of the detection: ${tried.join('; ')}`);
+  const check = (json, truthM, name) => {
+    const t = json.targets[0];
+    for (const p of [t.a, t.b]) assert.equal(p.refinement, 'corner', `${name}: ${JSON.stringify(p)}`);
+    const detail = `${name} ${t.length_m.toFixed(4)} m, truth ${truthM} m, sigma ${t.sigma_m.toFixed(4)} m: ` +
+      JSON.stringify(json);
+    assert.ok(t.sigma_m > 0, detail);
+    assert.ok(json.plane_distance_m > 0.5 && json.plane_distance_m < 10, detail);
+    return { err: Math.abs(t.length_m - truthM) / truthM, sigma: t.sigma_m / truthM, detail };
+  };
+  // The paper's caliper promises 5 %: the bar (60 px and more) gets there, within its sigma.
+  // The stem's foot comes out 3-6 % short, more than its stated sigma (about 2 %): the refined
+  // corners of the red stem sit about half a pixel inside the drawn ones, a cause not yet found
+  // (docs/measurement.md). It is held at 8 % until it is.
+  const bar = check(result.bar, kBarM, 'bar');
+  assert.ok(Math.abs(bar.err) <= 3 * bar.sigma, bar.detail);
+  assert.ok(bar.err <= 0.05 && bar.sigma <= 0.05, bar.detail);
+  const stem = check(result.stem, kStemM, 'stem');
+  assert.ok(stem.err <= 0.08 && stem.sigma <= 0.05, stem.detail);
+  for (const [name, r] of [['bar', bar], ['stem', stem]]) {
+    console.log(`${name}: error ${(100 * r.err).toFixed(2)} %, sigma ${(100 * r.sigma).toFixed(2)} %`);
+  }
 });
 
 test('bad requests name their field; an unknown camera is 404', async () => {

@@ -23,10 +23,12 @@ double sample(const cv::Mat& f, double x, double y) {
 // values of the neighbourhood projected on their main axis of variation, spread over 0..255.
 // A coloured marker on a ground of the same brightness (teal on green gravel) has little
 // contrast in luminance and much along that axis. Outside the neighbourhood, luminance.
+// The neighbourhood is a 33 px square: larger, it takes in other colours than the two the
+// click sits between (a T's stem beside its plate's corner) and loses their axis.
 cv::Mat contrast_channel(const cv::Mat& bgr, cv::Point2d click) {
   cv::Mat grey;
   cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
-  constexpr int kHalf = 32;
+  constexpr int kHalf = 16;
   const cv::Rect win = cv::Rect(static_cast<int>(click.x) - kHalf,
                                 static_cast<int>(click.y) - kHalf, 2 * kHalf + 1, 2 * kHalf + 1) &
                        cv::Rect(0, 0, bgr.cols, bgr.rows);

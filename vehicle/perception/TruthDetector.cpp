@@ -31,6 +31,7 @@ image::Detection TruthDetector::to_detection(const sim::camera::GroundTruthObjec
   d.distance_m = o.distance_m;
   d.score = 1;
   if (o.has_endpoints) d.endpoints_px = o.endpoints_px;
+  d.keypoints.assign(o.keypoints_px.begin(), o.keypoints_px.begin() + o.keypoint_count);
   return d;
 }
 

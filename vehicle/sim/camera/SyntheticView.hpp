@@ -23,6 +23,12 @@ struct GroundTruthObject {
   // image): for the length-measurement tools. has_endpoints is false for other classes.
   std::array<float, 4> endpoints_px{};
   bool has_endpoints = false;
+  // A marker's centre, then its plate's corners at local (+x,-y), (+x,+y), (-x,+y), (-x,-y)
+  // (x towards the T's bar), in pixels through the lens, the order of the labelled sets:
+  // what a caliper test clicks. keypoint_count is 0 for other classes or a corner behind the
+  // camera.
+  std::array<std::array<float, 2>, 5> keypoints_px{};
+  int keypoint_count = 0;
 };
 
 // A camera in the simulated world: renders what it sees from the vehicle's true pose.

@@ -388,6 +388,20 @@ void SyntheticCamera::list_objects(std::vector<camera::GroundTruthObject>& objec
         g.has_endpoints = true;
       }
     }
+    if (std::holds_alternative<Marker>(object)) {
+      const double local[5][2] = {{0, 0}, {1, -1}, {1, 1}, {-1, 1}, {-1, -1}};
+      int n = 0;
+      for (const auto& l : local) {
+        const Eigen::Vector3d w =
+            in.box.centre +
+            in.box.axes * Eigen::Vector3d(l[0] * in.box.half.x(), l[1] * in.box.half.y(), 0.0);
+        const Eigen::Vector3d q = frame_.pose.to_camera(w);
+        const auto px = q.z() > 0.02 ? k_.project(q) : std::nullopt;
+        if (!px) break;
+        g.keypoints_px[n++] = {static_cast<float>(px->x()), static_cast<float>(px->y())};
+      }
+      g.keypoint_count = n == 5 ? 5 : 0;
+    }
     objects.push_back(g);
   }
   std::sort(objects.begin(), objects.end(),

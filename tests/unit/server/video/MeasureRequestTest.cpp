@@ -43,6 +43,8 @@ TEST(MeasureRequest, NamesTheBadField) {
       {body(R"({"points":[[1,2],[3]],"length_m":1})", kTargets), "ref.points[1]", "bad_type"},
       {body(R"({"points":[[1,2],[3,1e9]],"length_m":1})", kTargets), "ref.points[1]",
        "out_of_range"},
+      {body(R"({"points":[[100,100],[101,103]],"length_m":1})", kTargets), "ref.points",
+       "bad_value"},
       {body(kRef, "[]"), "targets", "missing_field"},
       {body(kRef, R"([[[1,2],[3,4]],[[1,2]]])"), "targets[1]", "bad_type"},
       {body(kRef, R"([[[1,2],[3,"x"]]])"), "targets[0][1]", "bad_type"},

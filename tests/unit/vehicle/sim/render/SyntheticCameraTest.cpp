@@ -245,6 +245,46 @@ TEST(SyntheticCamera, TheTMarkerIsRedOnYellowInsideItsBox) {
   EXPECT_LE(red_outside, allowed + 20);
 }
 
+// The T's keypoints are its plate's centre and corners as drawn: just inside each corner the
+// picture is the yellow plate, just outside it the seabed; and no other class has keypoints.
+TEST(SyntheticCamera, TheTMarkersKeypointsAreItsPlatesCornersInThePicture) {
+  auto cam = SyntheticCamera::front(default_prepared());
+  std::vector<camera::GroundTruthObject> objects;
+  const cv::Mat img = render(*cam, pose(0, 0, 2.5), 0, &objects);
+  const camera::GroundTruthObject* t = find(objects, 1);
+  ASSERT_NE(t, nullptr);
+  ASSERT_EQ(t->keypoint_count, 5);
+  const auto yellow = [&](double u, double v) {
+    const cv::Vec3b p =
+        img.at<cv::Vec3b>(static_cast<int>(std::lround(v)), static_cast<int>(std::lround(u)));
+    return p[1] > p[0] + 30 && p[2] > p[0] + 5;
+  };
+  const auto& c = t->keypoints_px[0];
+  const cv::Vec3b centre =
+      img.at<cv::Vec3b>(static_cast<int>(std::lround(c[1])), static_cast<int>(std::lround(c[0])));
+  EXPECT_TRUE(centre[2] > centre[1] + 8 && centre[2] > centre[0] + 8)
+      << "the T's stem at the centre";
+  for (int i = 1; i < 5; ++i) {
+    const auto& k = t->keypoints_px[i];
+    const double ku = k[0], kv = k[1];
+    const double du = static_cast<double>(c[0]) - ku, dv = static_cast<double>(c[1]) - kv,
+                 n = std::hypot(du, dv);
+    EXPECT_TRUE(yellow(ku + 4 * du / n, kv + 4 * dv / n)) << "inside corner " << i;
+    EXPECT_FALSE(yellow(ku - 4 * du / n, kv - 4 * dv / n)) << "outside corner " << i;
+    EXPECT_GE(k[0], t->bbox_px[0] - 1);
+    EXPECT_LE(k[0], t->bbox_px[2] + 1);
+  }
+  // Local +x (the T's bar) points north, away from a vehicle looking north: corners 1 and 2
+  // are the far ones, higher in the picture.
+  EXPECT_LT(t->keypoints_px[1][1], t->keypoints_px[4][1]);
+  EXPECT_LT(t->keypoints_px[2][1], t->keypoints_px[3][1]);
+  for (const auto& o : objects) {
+    if (o.id != 1 && std::string(o.cls.data()).rfind("marker", 0) != 0) {
+      EXPECT_EQ(o.keypoint_count, 0) << o.cls.data();
+    }
+  }
+}
+
 TEST(SyntheticCamera, PipeEndpointsAreTheProjectedAxisEnds) {
   auto cam = SyntheticCamera::front(default_prepared());
   std::vector<camera::GroundTruthObject> objects;
