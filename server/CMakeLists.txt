@@ -47,6 +47,11 @@ add_library(scorpion_server STATIC
   alerts/AlertBook.cpp
   alerts/AlertsConfig.cpp
   faults/FaultService.cpp
+  photosphere/AttitudeHistory.cpp
+  photosphere/PhotosphereService.cpp
+  photosphere/PhotosphereStore.cpp
+  photosphere/StitchWorker.cpp
+  photosphere/SweepTracker.cpp
   janus/HttpUrl.cpp
   janus/JanusApi.cpp
   janus/JanusConfig.cpp
@@ -71,6 +76,8 @@ target_link_libraries(scorpion_server PUBLIC PkgConfig::SODIUM)
 # Track ids and per-class counts on every camera's detections (PerceptionService).
 target_link_libraries(scorpion_server PUBLIC scorpion_perception_tracking)
 target_link_libraries(scorpion_server PUBLIC scorpion_calibration)
+# The photosphere's stitcher, run on the StitchWorker's thread.
+target_link_libraries(scorpion_server PUBLIC scorpion_photosphere)
 
 add_executable(scorpiond main.cpp)
 target_link_libraries(scorpiond PRIVATE scorpion_server scorpion_warnings)

@@ -14,6 +14,7 @@
 #include "server/janus/JanusService.hpp"
 #include "server/manipulator/ManipulatorService.hpp"
 #include "server/perception/PerceptionService.hpp"
+#include "server/photosphere/PhotosphereService.hpp"
 #include "server/recording/RecordingService.hpp"
 #include "server/video/VideoService.hpp"
 #include "server/webrtc/WebRtcService.hpp"
@@ -35,14 +36,6 @@ Response json_response(const Request& req, http::status status, const std::strin
   return res;
 }
 
-namespace {
-
-constexpr std::string_view kPrefix = "/api/v1";
-
-Response error_response(const Request& req, http::status status, const proto::FieldError& e) {
-  return json_response(req, status, proto::rest_error(e).dump());
-}
-
 std::string bearer_token(const Request& req) {
   const auto it = req.find(http::field::authorization);
   if (it == req.end()) return {};
@@ -50,6 +43,14 @@ std::string bearer_token(const Request& req) {
   constexpr std::string_view kBearer = "Bearer ";
   if (v.substr(0, kBearer.size()) != kBearer) return {};
   return std::string(v.substr(kBearer.size()));
+}
+
+namespace {
+
+constexpr std::string_view kPrefix = "/api/v1";
+
+Response error_response(const Request& req, http::status status, const proto::FieldError& e) {
+  return json_response(req, status, proto::rest_error(e).dump());
 }
 
 // Parses the body as a JSON object (an empty body counts as {}).
@@ -362,6 +363,12 @@ const std::vector<RestApi::Route>& RestApi::routes() {
       {"DELETE", "/api/v1/sim/faults/{name}"},
       // Alerts (server/alerts through the gateway): the pilot's acknowledgement.
       {"POST", "/api/v1/alerts/{id}/ack"},
+      // The photosphere (server/photosphere): answered by PhotosphereService::handle.
+      {"GET", "/api/v1/photosphere"},
+      {"POST", "/api/v1/photosphere"},
+      {"DELETE", "/api/v1/photosphere"},
+      {"GET", "/api/v1/photospheres"},
+      {"GET", "/api/v1/photospheres/{id}.jpg"},
   };
   return r;
 }
@@ -390,6 +397,7 @@ void RestApi::handle(const Request& req, Respond respond) {
   }
   if (perception_ != nullptr && perception_->handle(req, path, respond)) return;
   if (faults_ != nullptr && faults_->handle(req, path, respond)) return;
+  if (photosphere_ != nullptr && photosphere_->handle(req, path, respond)) return;
 
   bool path_known = false;
   bool method_known = false;

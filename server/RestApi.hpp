@@ -34,6 +34,9 @@ class PerceptionService;
 namespace auth {
 class AuthService;
 }
+namespace photosphere {
+class PhotosphereService;
+}
 namespace faults {
 class FaultService;
 }
@@ -56,6 +59,8 @@ class RestApi {
   void set_manipulators(manipulator::ManipulatorService* m) { manipulators_ = m; }
   // The simulator's faults (GET /api/v1/sim/faults, PUT/DELETE .../{name}).
   void set_faults(faults::FaultService* f) { faults_ = f; }
+  // The photosphere (POST/DELETE/GET /api/v1/photosphere, GET /api/v1/photospheres...).
+  void set_photosphere(photosphere::PhotosphereService* p) { photosphere_ = p; }
 
   // The routes this server really serves (tested against proto/openapi.json).
   static const std::vector<Route>& routes();
@@ -93,6 +98,7 @@ class RestApi {
   auth::AuthService* auth_ = nullptr;
   manipulator::ManipulatorService* manipulators_ = nullptr;
   faults::FaultService* faults_ = nullptr;
+  photosphere::PhotosphereService* photosphere_ = nullptr;
   PilotHandover* handover_ = nullptr;
   janus::JanusService* janus_ = nullptr;
   // Dry runs get a solver of their own: the control loop's is never touched from here.
@@ -102,6 +108,9 @@ class RestApi {
 // Whether path matches a route's template ({x} is one non-empty segment); the segment that
 // matched the last {x} goes to *param.
 bool route_matches(const std::string& pattern, const std::string& path, std::string* param);
+
+// The token of an "Authorization: Bearer <token>" header; empty without one.
+std::string bearer_token(const Request& req);
 
 // A JSON response with the request's HTTP version and keep-alive.
 Response json_response(const Request& req, http::status status, const std::string& body);

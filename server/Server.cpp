@@ -9,6 +9,8 @@
 // Where Debian's libjs-janus-gateway puts janus.js (the console's "watch via topside server").
 constexpr const char* kJanusJsDir = "/usr/share/javascript/janus-gateway";
 constexpr std::string_view kJanusJsPrefix = "/vendor/janus-gateway";
+// three.js (npm, web/package.json) for the photosphere viewer.
+constexpr std::string_view kThreeJsPrefix = "/vendor/three";
 
 #ifndef SCORPION_WEB_ROOT
 #define SCORPION_WEB_ROOT "web"
@@ -56,9 +58,11 @@ Server::Server(net::io_context& ioc, const ServerConfig& cfg, vehicle::control::
       manipulators_(clock, cfg.backend == vehicle::backend::BackendKind::kSim),
       faults_(ioc, gateway_, hub_, video_, cfg),
       janus_(cameras_, clock, cfg.janus),
+      photosphere_(ioc, gateway_, hub_, cameras_, cfg),
       rest_(gateway_, hub_, cfg, &video_, &webrtc_, &recordings_, &perception_),
       files_(cfg.web_root.empty() ? std::string(SCORPION_WEB_ROOT) : cfg.web_root),
-      janus_js_(kJanusJsDir) {
+      janus_js_(kJanusJsDir),
+      three_js_(files_.root() + "/node_modules/three/build") {
   rest_.set_manipulators(&manipulators_);
   hub_.set_manipulators(&manipulators_);
   rest_.set_faults(&faults_);
@@ -67,6 +71,8 @@ Server::Server(net::io_context& ioc, const ServerConfig& cfg, vehicle::control::
   hub_.set_handover(&handover_);
   rest_.set_handover(&handover_);
   rest_.set_janus(&janus_);
+  rest_.set_photosphere(&photosphere_);
+  hub_.set_photosphere(&photosphere_);
 }
 
 void Server::start() {
@@ -109,7 +115,8 @@ void Server::shutdown() {
   recordings_.stop_downloads();
   // Peers and recordings branch off the cameras: they go while the cameras still play.
   webrtc_.close_all();
-  janus_.stop();  // its mountpoints destroyed, then its pushes off the cameras
+  janus_.stop();        // its mountpoints destroyed, then its pushes off the cameras
+  photosphere_.stop();  // a running sweep aborted, the stitch in progress finished
   perception_.stop();
   manipulators_.stop();
   handover_.stop();
@@ -159,6 +166,18 @@ void Server::handle_http(const Request& req, RestApi::Respond respond) {
     if (res.result() == http::status::not_found) {
       res.body() = "not found: " + std::string(target) +
                    " (install Debian's libjs-janus-gateway: apt-get install libjs-janus-gateway)\n";
+      res.prepare_payload();
+    }
+    respond(std::move(res));
+    return;
+  }
+  if (target.substr(0, kThreeJsPrefix.size() + 1) == std::string(kThreeJsPrefix) + "/") {
+    Request r = req;
+    r.target(std::string(target.substr(kThreeJsPrefix.size())));
+    Response res = three_js_.serve(r);
+    if (res.result() == http::status::not_found) {
+      res.body() = "not found: " + std::string(target) +
+                   " (install the console's npm packages: cd web && npm ci)\n";
       res.prepare_payload();
     }
     respond(std::move(res));

@@ -17,6 +17,7 @@
 #include "server/janus/JanusService.hpp"
 #include "server/manipulator/ManipulatorService.hpp"
 #include "server/perception/PerceptionService.hpp"
+#include "server/photosphere/PhotosphereService.hpp"
 #include "server/recording/RecordingService.hpp"
 #include "server/video/VideoService.hpp"
 #include "server/webrtc/WebRtcService.hpp"
@@ -78,9 +79,11 @@ class Server {
   manipulator::ManipulatorService manipulators_;  // its own 100 Hz thread
   faults::FaultService faults_;                   // the simulator's instructor tools
   janus::JanusService janus_;                     // RTP to the topside Janus; its own thread
+  photosphere::PhotosphereService photosphere_;   // the sweep, and stitching on its own thread
   RestApi rest_;
   StaticFiles files_;
   StaticFiles janus_js_;  // Debian's libjs-janus-gateway, served from this origin
+  StaticFiles three_js_;  // three.js from npm (web/node_modules/three/build), at /vendor/three/
   unsigned short port_ = 0;
   std::uint64_t next_session_ = 1;
   std::vector<std::weak_ptr<HttpSession>> http_;  // closed by shutdown()

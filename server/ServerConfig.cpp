@@ -300,6 +300,15 @@ const std::vector<Key>& keys() {
           "GET /api/v1/cameras publishes a camera's file once it exists; empty = none",
           [](auto& c) -> auto& { return c.calibration_dir; }),
       bound(
+          "photosphere", "dir", "string", 0, 0,
+          "folder the photospheres are kept in, one folder each: the sweep's frames, pano.jpg "
+          "and photosphere.json (created when missing)",
+          [](auto& c) -> auto& { return c.photosphere_dir; }),
+      bound(
+          "photosphere", "max_width", "integer", 256, 16384,
+          "a photosphere's width at most in pixels (its height is half)",
+          [](auto& c) -> auto& { return c.photosphere_max_width; }),
+      bound(
           "sim", "seed", "integer", 0, 9.007199254740991e15, "simulator random seed (sensor noise)",
           [](auto& c) -> auto& { return c.sim.seed; }),
       bound(

@@ -42,6 +42,9 @@ struct ServerConfig {
   std::string recording_dir = "recordings";
   // The cameras' calibration files, <id>.yml (scorpion calibrate); empty = none used.
   std::string calibration_dir = "calibration";
+  // The photospheres (server/photosphere): their folder, and the picture's width at most.
+  std::string photosphere_dir = "photospheres";
+  int photosphere_max_width = 4096;
   std::string webrtc_test_camera;  // id of an extra test-pattern camera (benches, tests)
   // The `mavlink` section: the Pixhawk's link and scorpiond as its ground station (used when
   // backend is ardusub).

@@ -20,6 +20,9 @@ class ManipulatorService;
 namespace faults {
 class FaultService;
 }
+namespace photosphere {
+class PhotosphereService;
+}
 
 // Every WebSocket client: telemetry pushed at a fixed rate and detections as cameras produce
 // them (serialised once for all, newest wins per client and per camera), state changes and
@@ -50,6 +53,9 @@ class WsHub {
   // The simulator's faults (server/faults) that sessions inject and clear.
   void set_faults(faults::FaultService* f) { faults_ = f; }
   [[nodiscard]] faults::FaultService* faults() const { return faults_; }
+  // The photosphere's sweep that the pilot starts and aborts.
+  void set_photosphere(photosphere::PhotosphereService* p) { photosphere_ = p; }
+  [[nodiscard]] photosphere::PhotosphereService* photosphere() const { return photosphere_; }
   // The simulated tether: down cuts every socket (as a cable would, without a close frame)
   // and new /ws upgrades are refused with the reason until it is up again; a delay holds
   // back everything sent to the consoles by that much.
@@ -76,6 +82,7 @@ class WsHub {
   bool stopped_ = false;
   manipulator::ManipulatorService* manipulators_ = nullptr;
   faults::FaultService* faults_ = nullptr;
+  photosphere::PhotosphereService* photosphere_ = nullptr;
   net::io_context& ioc_;
   bool tether_down_ = false;
   std::string tether_reason_;

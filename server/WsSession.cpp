@@ -12,6 +12,7 @@
 #include "server/faults/FaultService.hpp"
 #include "server/manipulator/ManipulatorService.hpp"
 #include "server/perception/PerceptionService.hpp"
+#include "server/photosphere/PhotosphereService.hpp"
 #include "server/webrtc/WebRtcService.hpp"
 
 namespace scorpion::server {
@@ -310,6 +311,49 @@ bool WsSession::handle_manipulator(std::string_view text, std::int64_t id) {
   return true;
 }
 
+std::function<void(const std::optional<proto::FieldError>&)> WsSession::answer_later(
+    const char* command, std::int64_t id) {
+  return [self = shared_from_this(), id, command](const std::optional<proto::FieldError>& e) {
+    net::post(self->ws_.get_executor(), [self, id, command, e] {
+      if (e) {
+        self->reply_error(*e, id);
+      } else {
+        self->answer(true, command, std::string(command) + " done", "", id);
+      }
+    });
+  };
+}
+
+bool WsSession::handle_photosphere(std::string_view text, std::int64_t id) {
+  auto* sphere = hub_.photosphere();
+  if (sphere == nullptr || text.find("_photosphere\"") == std::string_view::npos) return false;
+  json j = json::parse(text, nullptr, false);
+  if (!j.is_object()) return false;
+  const std::string type = j.value("type", std::string());
+  if (type != "start_photosphere" && type != "abort_photosphere") return false;
+  if (j.contains("id") && j["id"].is_number_integer()) id = j["id"].get<std::int64_t>();
+  if (!greeted_) {
+    reply_error({"missing_field", "send a hello before " + type, "type"}, id);
+    return true;
+  }
+  if (!allowed(type, id)) return true;
+  if (!is_pilot()) {
+    reply_error({"not_pilot", "only the pilot's console starts and aborts a photosphere", "type"},
+                id);
+    return true;
+  }
+  const char* command = type == "start_photosphere" ? "start_photosphere" : "abort_photosphere";
+  auto done = answer_later(command, id);
+  if (type == "abort_photosphere") {
+    sphere->abort(done);
+    return true;
+  }
+  j.erase("type");
+  j.erase("id");
+  sphere->start(j, done);
+  return true;
+}
+
 bool WsSession::handle_faults(std::string_view text, std::int64_t id) {
   auto parsed = proto::parse_fault_message(text, id);
   if (!parsed) return false;
@@ -345,15 +389,7 @@ bool WsSession::handle_faults(std::string_view text, std::int64_t id) {
     reply_error({"faults_unsupported", "this server has no fault injection", "type"}, id);
     return true;
   }
-  auto done = [self = shared_from_this(), id, command](const std::optional<proto::FieldError>& e) {
-    net::post(self->ws_.get_executor(), [self, id, command, e] {
-      if (e) {
-        self->reply_error(*e, id);
-      } else {
-        self->answer(true, command, std::string(command) + " done", "", id);
-      }
-    });
-  };
+  auto done = answer_later(command, id);
   if (auto* m = std::get_if<proto::SetFaultMsg>(&*parsed)) {
     faults->set(m->fault, m->body, done);
   } else {
@@ -367,6 +403,7 @@ void WsSession::handle_text(std::string_view text) {
   if (handle_webrtc(text, id)) return;
   if (handle_manipulator(text, id)) return;
   if (handle_faults(text, id)) return;
+  if (handle_photosphere(text, id)) return;
   auto msg = proto::parse_client_message(text, &id);
   if (auto* err = std::get_if<proto::FieldError>(&msg)) {
     reply_error(*err, id);

@@ -3,6 +3,7 @@
 #include <deque>
 #include <map>
 #include <memory>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -82,6 +83,12 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
   // set_fault, clear_fault (the instructor, simulator only) and ack_alert (the pilot).
   bool handle_faults(std::string_view text, std::int64_t id);
   bool handle_manipulator(std::string_view text, std::int64_t id);
+  // The answer to a command that a service completes later, from any thread: an ack naming
+  // the command, or the error.
+  std::function<void(const std::optional<proto::FieldError>&)> answer_later(const char* command,
+                                                                            std::int64_t id);
+  // start_photosphere / abort_photosphere: the pilot's sweep (server/photosphere).
+  bool handle_photosphere(std::string_view text, std::int64_t id);
   // set_preprocess / set_yolo: the pilot's, checked and applied by PerceptionService as REST.
   void handle_perception(const proto::SetPerceptionMsg& m);
   // request_pilot, grant_pilot / deny_pilot: the hand-over (PilotHandover).

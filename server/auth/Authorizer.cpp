@@ -16,7 +16,7 @@ struct RouteRule {
 
 // First match wins; a route not listed needs kRead for GET and kCommand otherwise, so a route
 // added later is never open by accident.
-constexpr std::array<RouteRule, 26> kRoutes{{
+constexpr std::array<RouteRule, 27> kRoutes{{
     {"POST", "/api/v1/login", Permission::kPublic},
     {"POST", "/api/v1/logout", Permission::kPublic},
     {"GET", "/api/v1/auth", Permission::kPublic},
@@ -37,6 +37,7 @@ constexpr std::array<RouteRule, 26> kRoutes{{
     {"DELETE", "/api/v1/users/{name}", Permission::kDestructive},
     {"DELETE", "/api/v1/detections/counts", Permission::kCommand},
     {"POST", "/api/v1/pilot", Permission::kCommand},
+    {"*", "/api/v1/photosphere", Permission::kCommand},  // the pilot's sweep: and the lease
     {"*", "/api/v1/sim/faults/{name}", Permission::kDestructive},   // the instructor: pilot, admin
     {"POST", "/api/v1/alerts/{id}/ack", Permission::kDestructive},  // the pilot's word
     {"GET", "/api/v1/pilot", Permission::kRead},                    // who pilots, who asked
@@ -50,7 +51,7 @@ struct MessageRule {
   Permission needs;
 };
 
-constexpr std::array<MessageRule, 21> kMessages{{
+constexpr std::array<MessageRule, 23> kMessages{{
     {"hello", Permission::kRead},
     {"hello_pilot", Permission::kCommand},  // a hello with role pilot: the seat, never anonymous
     {"webrtc_start", Permission::kRead},
@@ -72,6 +73,8 @@ constexpr std::array<MessageRule, 21> kMessages{{
     {"set_fault", Permission::kDestructive},
     {"clear_fault", Permission::kDestructive},
     {"ack_alert", Permission::kDestructive},
+    {"start_photosphere", Permission::kCommand},  // and the seat, checked after the role
+    {"abort_photosphere", Permission::kCommand},
 }};
 
 }  // namespace

@@ -10,7 +10,7 @@ import path from 'node:path';
 import WebSocket from 'ws';
 import { serverForFile } from './lib/file-server.mjs';
 import { openMjpeg } from './lib/mjpeg.mjs';
-import { pushInput, rest, sleep, waitFor } from './lib/scorpiond.mjs';
+import { armedPilot as armedPilotOf, pushInput, rest, sleep, waitFor } from './lib/scorpiond.mjs';
 
 const dir = mkdtempSync(path.join(tmpdir(), 'faults-'));
 const config = path.join(dir, 'config.json');
@@ -19,19 +19,7 @@ writeFileSync(config, JSON.stringify({ alerts: { repeat_s: 1 } }));
 const server = serverForFile(['--config', config]);
 
 // A pilot with its input streaming at rest (commands ids 1 and 2 used), armed in manual.
-async function armedPilot(name) {
-  const pilot = await server.client();
-  // The previous test's pilot may still be leaving the seat: ask again until it is ours.
-  await waitFor(async () => ({ ok: (await pilot.hello('pilot', name)).role === 'pilot' }), 5000,
-    `the pilot's seat for ${name}`, 100);
-  const push = pushInput(pilot, [0, 0, 0, 0]);
-  await sleep(100);
-  pilot.send({ type: 'arm', id: 1 });
-  await pilot.next((m) => m.type === 'ack' && m.id === 1);
-  pilot.send({ type: 'set_mode', id: 2, mode: 'manual' });
-  await pilot.next((m) => m.type === 'ack' && m.id === 2);
-  return { pilot, push };
-}
+const armedPilot = (name) => armedPilotOf(server, name, 'manual');
 
 test('the catalogue lists every fault with its parameters, none in force', async () => {
   const r = await rest(server.url, 'GET', '/sim/faults');

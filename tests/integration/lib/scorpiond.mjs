@@ -197,6 +197,24 @@ export function pushInput(client, axes, hz = 50, startSeq = 1) {
   };
 }
 
+// A pilot (a tracked client of `server`, see file-server.mjs) with its input streaming at
+// rest, armed (command id 1), and in `mode` when one is given (command id 2). The previous
+// test's pilot may still be leaving the seat: it asks again until the seat is its own.
+export async function armedPilot(server, name, mode = null) {
+  const pilot = await server.client();
+  await waitFor(async () => ({ ok: (await pilot.hello('pilot', name)).role === 'pilot' }), 5000,
+    `the pilot's seat for ${name}`, 100);
+  const push = pushInput(pilot, [0, 0, 0, 0]);
+  await sleep(100);
+  pilot.send({ type: 'arm', id: 1 });
+  await pilot.next((m) => m.type === 'ack' && m.id === 1);
+  if (mode !== null) {
+    pilot.send({ type: 'set_mode', id: 2, mode });
+    await pilot.next((m) => m.type === 'ack' && m.id === 2);
+  }
+  return { pilot, push };
+}
+
 // A REST call: {status, json, headers}.
 export async function rest(url, method, p, { body, token, raw } = {}) {
   const headers = {};

@@ -22,6 +22,7 @@ class DeferredSyntheticView final : public vehicle::sim::camera::SyntheticView {
   [[nodiscard]] const vehicle::image::CameraIntrinsics& intrinsics() const override { return k_; }
   void render(const vehicle::sim::TruthPose& pose, double t_s, cv::Mat& bgr,
               std::vector<vehicle::sim::camera::GroundTruthObject>& objects) override;
+  [[nodiscard]] bool showing_world() const override { return scene_->ready() != nullptr; }
 
  private:
   std::shared_ptr<const ScenePreparation> scene_;

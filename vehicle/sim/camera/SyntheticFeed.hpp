@@ -41,6 +41,8 @@ class SyntheticFeed {
   [[nodiscard]] bool paused() const { return paused_; }
   [[nodiscard]] bool frozen() const { return frozen_; }
   [[nodiscard]] std::uint64_t frames_pushed() const { return pushed_; }
+  // False while the view renders a stand-in (SyntheticView::showing_world). Any thread.
+  [[nodiscard]] bool showing_world() const { return view_->showing_world(); }
   // Each pushed frame's objects in view, by PTS (for a truth detector and the overlays).
   [[nodiscard]] const std::shared_ptr<GroundTruthLog>& truth() const { return truth_; }
 

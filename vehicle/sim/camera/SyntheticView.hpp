@@ -35,6 +35,9 @@ class SyntheticView {
   // lists the objects in view. t_s moves animated things (jellyfish drift, light flicker).
   virtual void render(const sim::TruthPose& pose, double t_s, cv::Mat& bgr,
                       std::vector<GroundTruthObject>& objects) = 0;
+  // False while the view shows a stand-in instead of the world (its scene is not ready yet):
+  // nothing that needs the world's picture (a photosphere) should use its frames. Any thread.
+  [[nodiscard]] virtual bool showing_world() const { return true; }
 };
 
 }  // namespace scorpion::vehicle::sim::camera

@@ -1,0 +1,1 @@
+scorpion_add_unit_test(server.photosphere SweepTrackerTest.cpp PhotosphereStoreTest.cpp AttitudeHistoryTest.cpp)
