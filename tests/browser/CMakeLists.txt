@@ -26,6 +26,9 @@ set_tests_properties(browser.alerts_units PROPERTIES LABELS "browser;unit" TIMEO
 add_test(NAME browser.cockpit_units
          COMMAND ${SCORPION_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/cockpit-units.test.mjs)
 set_tests_properties(browser.cockpit_units PROPERTIES LABELS "browser;unit" TIMEOUT 60)
+add_test(NAME browser.photosphere_units
+         COMMAND ${SCORPION_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/photosphere-units.test.mjs)
+set_tests_properties(browser.photosphere_units PROPERTIES LABELS "browser;unit" TIMEOUT 60)
 add_test(NAME browser.webrtc_units
          COMMAND ${SCORPION_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/webrtc-units.test.mjs)
 set_tests_properties(browser.webrtc_units PROPERTIES LABELS "browser;unit" TIMEOUT 60)
@@ -52,6 +55,9 @@ if(SCORPION_BROWSER_TESTS)
     ENVIRONMENT "SCORPIOND=$<TARGET_FILE:scorpiond>;SCORPION_ARTIFACTS=${CMAKE_BINARY_DIR}/artifacts")
   add_test(NAME browser.handover COMMAND ${SCORPION_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/handover.test.mjs)
   set_tests_properties(browser.handover PROPERTIES LABELS browser TIMEOUT 180 RESOURCE_LOCK chromium
+    ENVIRONMENT "SCORPIOND=$<TARGET_FILE:scorpiond>;SCORPION_ARTIFACTS=${CMAKE_BINARY_DIR}/artifacts")
+  add_test(NAME browser.photosphere COMMAND ${SCORPION_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/photosphere.test.mjs)
+  set_tests_properties(browser.photosphere PROPERTIES LABELS browser TIMEOUT 200 RESOURCE_LOCK chromium
     ENVIRONMENT "SCORPIOND=$<TARGET_FILE:scorpiond>;SCORPION_ARTIFACTS=${CMAKE_BINARY_DIR}/artifacts")
   add_test(NAME browser.login COMMAND ${SCORPION_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/login.test.mjs)
   set_tests_properties(browser.login PROPERTIES LABELS browser TIMEOUT 180 RESOURCE_LOCK chromium

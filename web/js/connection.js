@@ -331,6 +331,9 @@ export class ConsoleClient extends EventTarget {
       case 'detections':
         this.emit('detections', msg);
         break;
+      case 'photosphere':
+        this.emit('photosphere', msg);
+        break;
       case 'ack':
         this.onAck(msg);
         break;

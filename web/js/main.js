@@ -17,6 +17,7 @@ import { ParametersView } from './parameters-view.js';
 import { PilotRequest } from './pilot-request.js';
 import { HandoverView } from './pilot-handover.js';
 import { PerceptionControls } from './perception-controls.js';
+import { PhotospherePanel } from './photosphere-panel.js';
 import { DepthStrip, PositionPlot, TrackHistory } from './position-plot.js';
 import { StatusView, currentStatus } from './status-view.js';
 import { StickView } from './sticks.js';
@@ -224,6 +225,16 @@ function main() {
     }
   };
   layout.attachVideo(videoPanel, say);
+  // The photosphere: its panel (the pilot's sweep, everyone's progress and past photospheres,
+  // the viewer), opened from the tool on the video.
+  const sphere = new PhotospherePanel(document, client, {
+    canCommand: () => role === 'pilot' && client.isPilot && client.isOpen,
+    strip: document.getElementById('photosphere-strip'),
+    observer: role !== 'pilot',
+  });
+  layout.panels.add({ id: 'photosphere', title: 'Photosphere', element: sphere.el, defaultOpen: false });
+  layout.togglePanelTool('photosphere');
+  client.addEventListener('state', () => sphere.render());
   const requestBtn = document.getElementById('request-pilot');
   if (requestBtn !== null) {
     // Granted: this page reloads as the pilot view, keeping the other query parameters.
