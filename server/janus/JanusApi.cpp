@@ -40,6 +40,8 @@ json JanusApi::create_mountpoint(const std::string& transaction, const JanusConf
                                        // Janus keeps the newest keyframe and starts each new viewer
                                        // on it: a first picture at once, not at the next IDR.
                                        {"bufferkf", true}}})}};
+  // Janus sends its viewers' PLI/FIR to whoever last sent to this port (RtcpLink).
+  if (camera.rtcp_port > 0) body["media"][0]["rtcpport"] = camera.rtcp_port;
   if (!admin_key.empty()) body["admin_key"] = admin_key;
   return plugin_message(transaction, std::move(body));
 }

@@ -49,9 +49,11 @@ std::vector<JanusConfig::Camera> cameras_key(const json& v, const std::string& o
   std::set<std::uint64_t> ids;
   for (const auto& [id, body] : v.items()) {
     const std::string base = "janus.cameras." + id;
-    if (!body.is_object()) fail(origin, base, body, "must be an object {port, mountpoint_id}");
+    if (!body.is_object())
+      fail(origin, base, body, "must be an object {port, mountpoint_id, rtcp_port}");
     JanusConfig::Camera c;
     c.id = id;
+    bool rtcp_given = false;
     for (const auto& [name, value] : body.items()) {
       const std::string key = base + "." + name;
       if (name == "port") {
@@ -65,16 +67,33 @@ std::vector<JanusConfig::Camera> cameras_key(const json& v, const std::string& o
           fail(origin, key, value, "must be a positive integer (the streaming plugin's id)");
         }
         c.mountpoint = value.get<std::uint64_t>();
+      } else if (name == "rtcp_port") {
+        if (!value.is_number_integer() || value.get<long long>() < 0 ||
+            value.get<long long>() > 65535) {
+          fail(origin, key, value,
+               "must be a UDP port from 1 to 65535, or 0 for no keyframe requests from Janus");
+        }
+        c.rtcp_port = value.get<int>();
+        rtcp_given = true;
       } else {
-        fail(origin, key, value, "unknown key; allowed: port, mountpoint_id");
+        fail(origin, key, value, "unknown key; allowed: port, mountpoint_id, rtcp_port");
       }
     }
+    if (!rtcp_given && c.port > 0 && c.port < 65535) c.rtcp_port = c.port + 1;
     if (c.port == 0) fail(origin, base + ".port", body, "is missing: the mountpoint's RTP port");
     if (c.mountpoint == 0) {
       fail(origin, base + ".mountpoint_id", body, "is missing: the mountpoint's id in Janus");
     }
     if (!ports.insert(c.port).second) {
-      fail(origin, base + ".port", c.port, "is used by another camera; give each its own port");
+      fail(origin, base + ".port", c.port,
+           "is used by another camera (its port or its rtcp_port, by default port + 1); give "
+           "each camera its own ports, e.g. 5004, 5006, 5008");
+    }
+    if (c.rtcp_port != 0 && !ports.insert(c.rtcp_port).second) {
+      fail(origin, base + ".rtcp_port", c.rtcp_port,
+           std::string(rtcp_given ? "" : "(port + 1, the default) ") +
+               "is used by another camera or is this camera's port; give each its own ports, "
+               "e.g. 5004, 5006, 5008 (or rtcp_port 0: no keyframe requests from Janus)");
     }
     if (!ids.insert(c.mountpoint).second) {
       fail(origin, base + ".mountpoint_id", c.mountpoint,
@@ -119,7 +138,7 @@ void apply_janus_section(const json& body, JanusConfig& cfg, const std::string& 
 json janus_section_json(const JanusConfig& cfg) {
   json cams = json::object();
   for (const auto& c : cfg.cameras) {
-    cams[c.id] = {{"port", c.port}, {"mountpoint_id", c.mountpoint}};
+    cams[c.id] = {{"port", c.port}, {"mountpoint_id", c.mountpoint}, {"rtcp_port", c.rtcp_port}};
   }
   // The admin key is a secret: GET /config says whether one is set, never what it is.
   return {{"url", cfg.url},
@@ -145,9 +164,11 @@ std::string janus_keys_reference() {
          "      one HTTP request to Janus gives up after this long\n"
          "  janus.retry_max_s (number, 0.5 to 600, default 10)\n"
          "      while Janus is unreachable it is tried again after 0.5 s, doubling up to this\n"
-         "  janus.cameras (object of cameras by id, each {port, mountpoint_id}, default {})\n"
+         "  janus.cameras (object of cameras by id, each {port, mountpoint_id, rtcp_port}, "
+         "default {})\n"
          "      a camera pushed as RTP (H.264, pt 96) to rtp_host:port, served by mountpoint "
-         "mountpoint_id\n";
+         "mountpoint_id; Janus's keyframe requests (PLI/FIR) come back from its rtcp_port "
+         "(default port + 1; 0 = none)\n";
 }
 
 }  // namespace scorpion::server::janus

@@ -15,6 +15,7 @@ struct JanusConfig {
     std::string id;                // a camera of the `cameras` section
     int port = 0;                  // the mountpoint's RTP port on the topside
     std::uint64_t mountpoint = 0;  // the streaming plugin's mountpoint id
+    int rtcp_port = 0;             // the mountpoint's RTCP port (keyframe requests); 0 = none
   };
   std::string url;         // Janus's HTTP API as scorpiond reaches it; empty = not configured
   std::string public_url;  // as the consoles reach it; empty = url

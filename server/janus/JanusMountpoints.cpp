@@ -21,6 +21,7 @@ JanusMountpoints::JanusMountpoints(JanusTransport& transport, const JanusConfig&
     Mount m;
     m.camera = c.id;
     m.port = c.port;
+    m.rtcp_port = c.rtcp_port;
     m.mountpoint = c.mountpoint;
     status_.mounts.push_back(m);
   }
@@ -102,7 +103,7 @@ bool JanusMountpoints::connect() {
 
 bool JanusMountpoints::create_mount(Mount& m) {
   const std::string path = "/" + std::to_string(session_) + "/" + std::to_string(handle_);
-  JanusConfig::Camera cam{m.camera, m.port, m.mountpoint};
+  JanusConfig::Camera cam{m.camera, m.port, m.mountpoint, m.rtcp_port};
   for (int attempt = 0; attempt < 2; ++attempt) {
     const auto r = post(path, JanusApi::create_mountpoint(next_transaction(), cam, cfg_.admin_key));
     if (!r.ok) {

@@ -24,6 +24,7 @@ class JanusMountpoints {
   struct Mount {
     std::string camera;
     int port = 0;
+    int rtcp_port = 0;
     std::uint64_t mountpoint = 0;
     bool created = false;
     int viewers = 0;

@@ -37,7 +37,7 @@ void JanusService::start() {
       continue;
     }
     try {
-      pushes_[c.id] = &stream->start_rtp_push({rtp_host_, c.port});
+      pushes_[c.id] = &stream->start_rtp_push({rtp_host_, c.port, c.rtcp_port});
     } catch (const std::exception& e) {
       push_errors_[c.id] = e.what();
       std::cerr << "scorpiond: janus: " << e.what() << std::endl;
@@ -103,10 +103,23 @@ json JanusService::status_json() const {
       cam["receiving"] = m.created && m.media_age_ms >= 0 && m.media_age_ms < 2000;
       cam["error"] = m.error;
     }
+    cam["rtcp_port"] = c.rtcp_port;
+    json rtcp = {{"reports_sent", 0},      {"pli", 0},       {"fir", 0},
+                 {"keyframe_requests", 0}, {"malformed", 0}, {"error", ""}};
     if (const auto it = pushes_.find(c.id); it != pushes_.end()) {
       cam["rtp_packets"] = it->second->packets();
       cam["rtp_bytes"] = it->second->bytes();
+      if (const auto* link = it->second->rtcp()) {
+        const auto k = link->counters();
+        rtcp = {{"reports_sent", k.reports_sent},
+                {"pli", k.pli},
+                {"fir", k.fir},
+                {"keyframe_requests", k.keyframe_requests},
+                {"malformed", k.malformed},
+                {"error", k.error}};
+      }
     }
+    cam["rtcp"] = rtcp;
     if (const auto it = push_errors_.find(c.id); it != push_errors_.end())
       cam["error"] = it->second;
     cams.push_back(cam);

@@ -2,7 +2,8 @@
 // front camera's H.264 to Janus and creates its mountpoint; headless Chromium opens the console,
 // which finds the topside server (GET /api/v1/janus), watches through it, says so on the path
 // badge, and matches the detections to the frames by RTP time (Janus shifts each viewer's RTP
-// clock by a constant, which the console learns). Then Janus "goes away" for the console (a mountpoint it cannot watch) and the
+// clock by a constant, which the console learns), and the viewer's keyframe requests come back
+// from Janus as RTCP PLI/FIR. Then Janus "goes away" for the console (a mountpoint it cannot watch) and the
 // console falls back to direct WebRTC by itself. Needs a Janus reachable at JANUS_URL over a
 // real interface (Janus offers no loopback ICE): tests/browser/topside-netns.sh makes one in a
 // network namespace and runs this file.
@@ -70,6 +71,16 @@ test('console: watch via the topside Janus, overlays in sync, fallback to direct
     t.diagnostic(`overlay of seq ${synced.overlaySeq} drawn on the Janus frame with RTP time ${synced.rtpTs}`);
     const joined = await (await fetch(`${s.url}/api/v1/janus`)).json();
     assert.ok(joined.cameras[0].viewers >= 1 && joined.cameras[0].viewer_joins >= 1, JSON.stringify(joined));
+    // Keyframes on request: Janus relays the viewer's PLI/FIR to the mountpoint's RTCP port,
+    // which it learnt from our reports, and they reach the encoder (not only the viewer poll).
+    assert.ok(up.cameras[0].rtcp.reports_sent >= 1 && up.cameras[0].rtcp_port === 5105, JSON.stringify(up.cameras[0]));
+    const fb = await waitFor(async () => {
+      const j = await (await fetch(`${s.url}/api/v1/janus`)).json();
+      const r = j.cameras[0].rtcp;
+      return { ok: r.pli + r.fir >= 1 && r.keyframe_requests >= 1, ...r };
+    }, 10_000, 'a PLI or FIR from Janus for the new viewer');
+    assert.equal(fb.malformed, 0);
+    t.diagnostic(`rtcp feedback from Janus: ${JSON.stringify(fb)}`);
     // No peer on the vehicle: the picture comes from Janus, not from a WebRTC peer of ours.
     const w = await (await fetch(`${s.url}/api/v1/webrtc`)).json();
     assert.equal(w.cameras.find((c) => c.camera === 'front').peer_count, 0);

@@ -13,6 +13,8 @@ add_library(scorpion_media STATIC
   H264Encoder.cpp
   KeyframeLimiter.cpp
   MjpegBranch.cpp
+  RtcpFeedback.cpp
+  RtcpLink.cpp
   RtpPush.cpp
   TeeBranch.cpp
   capture/CameraConfig.cpp

@@ -26,7 +26,7 @@ webrtc::WebRtcFanout& CameraStream::fanout() {
 
 RtpPush& CameraStream::start_rtp_push(const RtpPush::Target& target) {
   rtp_push_.reset();
-  rtp_push_ = std::make_unique<RtpPush>(tap_.pipeline, encoder(), target, tap_.id);
+  rtp_push_ = std::make_unique<RtpPush>(tap_.pipeline, encoder(), target, tap_.id, clock_);
   return *rtp_push_;
 }
 

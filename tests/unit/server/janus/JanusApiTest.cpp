@@ -22,7 +22,13 @@ TEST(JanusApi, AMountpointIsH264Pt96OnTheCamerasPort) {
   EXPECT_EQ(m["codec"], "h264");
   EXPECT_EQ(m["fmtp"], "profile-level-id=42e01f;packetization-mode=1");
   EXPECT_EQ(m["bufferkf"], true);
+  EXPECT_FALSE(m.contains("rtcpport"));  // no RTCP port configured: no feedback asked for
   EXPECT_EQ(JanusApi::destroy_mountpoint("t2", 7, "k")["body"]["admin_key"], "k");
+}
+
+TEST(JanusApi, AMountpointWithAnRtcpPortAsksJanusForKeyframeFeedback) {
+  const auto j = JanusApi::create_mountpoint("t1", JanusConfig::Camera{"front", 5004, 7, 5005}, "");
+  EXPECT_EQ(j["body"]["media"][0]["rtcpport"], 5005);
 }
 
 TEST(JanusApi, ReadsSuccessIdsAndBothKindsOfError) {

@@ -32,7 +32,30 @@ TEST(JanusConfig, ReadsTheSection) {
   EXPECT_EQ(c.cameras[0].id, "front");
   EXPECT_EQ(c.cameras[0].port, 5004);
   EXPECT_EQ(c.cameras[1].mountpoint, 2U);
+  EXPECT_EQ(c.cameras[0].rtcp_port, 5005);  // port + 1 unless given
+  EXPECT_EQ(c.cameras[1].rtcp_port, 5007);
   EXPECT_FALSE(JanusConfig{}.configured());
+}
+
+TEST(JanusConfig, TheRtcpPortCanBeGivenOrTurnedOffAndNeverSharesAPort) {
+  JanusConfig c;
+  apply_janus_section(json::parse(R"({"url":"http://x/janus", "cameras":{
+      "a":{"port":5004,"mountpoint_id":1,"rtcp_port":6000},"b":{"port":5005,"mountpoint_id":2,"rtcp_port":0}}})"),
+                      c, "test");
+  EXPECT_EQ(c.cameras[0].rtcp_port, 6000);
+  EXPECT_EQ(c.cameras[1].rtcp_port, 0);
+  EXPECT_EQ(scorpion::server::janus::janus_section_json(c)["cameras"]["a"]["rtcp_port"], 6000);
+  // b's port is a's default RTCP port.
+  const auto clash = error_of(json::parse(
+      R"({"url":"http://x/janus","cameras":{"a":{"port":5004,"mountpoint_id":1},"b":{"port":5005,"mountpoint_id":2}}})"));
+  EXPECT_NE(clash.find("janus.cameras.b.port"), std::string::npos) << clash;
+  EXPECT_NE(clash.find("port + 1"), std::string::npos) << clash;
+  const auto self = error_of(json::parse(
+      R"({"url":"http://x/janus","cameras":{"a":{"port":5004,"mountpoint_id":1,"rtcp_port":5004}}})"));
+  EXPECT_NE(self.find("janus.cameras.a.rtcp_port"), std::string::npos) << self;
+  const auto range = error_of(json::parse(
+      R"({"url":"http://x/janus","cameras":{"a":{"port":5004,"mountpoint_id":1,"rtcp_port":-1}}})"));
+  EXPECT_NE(range.find("or 0 for no keyframe requests"), std::string::npos) << range;
 }
 
 TEST(JanusConfig, NamesTheKeyAndWhatIsAllowed) {

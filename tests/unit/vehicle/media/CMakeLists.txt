@@ -1,3 +1,3 @@
 scorpion_add_unit_test(media CameraSetTest.cpp FrameBranchTest.cpp FrameStampTest.cpp GstChainTest.cpp
                        H264EncoderTest.cpp KeyframeLimiterTest.cpp MjpegBranchTest.cpp
-                       TeeBranchTest.cpp)
+                       RtcpFeedbackTest.cpp RtcpLinkTest.cpp TeeBranchTest.cpp)
