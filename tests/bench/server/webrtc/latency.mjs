@@ -25,22 +25,8 @@ const PAGE = `<!doctype html><meta charset="utf-8"><video id="v" muted autoplay 
 <script type="module">
 import { ConsoleClient } from '/js/connection.js';
 import { WebRtcTransport } from '/js/webrtc.js';
+import { readStamp, sinceStamp } from '/bench-lib/frame-stamp.js';
 const ctx = document.getElementById('c').getContext('2d', { willReadFrequently: true });
-function readStamp() {
-  const d = ctx.getImageData(0, 0, 544, 16).data;
-  const white = (i) => {
-    let sum = 0;
-    for (let y = 4; y < 12; y++) for (let x = 4; x < 12; x++) {
-      const k = (y * 544 + i * 16 + x) * 4;
-      sum += 0.299 * d[k] + 0.587 * d[k + 1] + 0.114 * d[k + 2];
-    }
-    return sum / 64 >= 128;
-  };
-  if (!white(0) || white(1)) return null;
-  let v = 0;
-  for (let b = 0; b < 32; b++) v = v * 2 + (white(2 + b) ? 1 : 0);
-  return v;
-}
 function collect(video, n) {
   return new Promise((resolve) => {
     const lat = [];
@@ -48,9 +34,9 @@ function collect(video, n) {
     const tick = () => {
       const now = Date.now();
       ctx.drawImage(video, 0, 0, 640, 360);
-      const s = readStamp();
+      const s = readStamp(ctx);
       if (s === null) unreadable++;
-      else lat.push(((now % 2 ** 32) - s + 2 ** 32) % 2 ** 32);
+      else lat.push(sinceStamp(now, s));
       if (lat.length >= n) resolve({ lat, unreadable });
       else video.requestVideoFrameCallback(tick);
     };
@@ -131,6 +117,7 @@ const dir = await mkdtemp(path.join(tmpdir(), 'scorpion-bench-'));
 const webRoot = path.join(dir, 'web');
 await cp(path.join(REPO, 'web'), webRoot, { recursive: true });
 await writeFile(path.join(webRoot, 'bench.html'), PAGE);
+await cp(path.join(REPO, 'tests/bench/lib'), path.join(webRoot, 'bench-lib'), { recursive: true });
 const config = path.join(dir, 'config.json');
 await writeFile(config, JSON.stringify({
   server: { web_root: webRoot },
