@@ -17,7 +17,7 @@ def main():
     p.add_argument("--out", required=True, help="where the model, its names and checkpoints go")
     p.add_argument("--name", default="scorpion-objects", help="file stem of the .onnx and .names")
     p.add_argument("--input", default="416x256", help="network input WIDTHxHEIGHT (multiples of 16)")
-    p.add_argument("--channels", type=int, default=24, help="width of the first full-size stage")
+    p.add_argument("--channels", type=int, default=32, help="width of the stride-4 stage (8 and 16 get 2x and 4x)")
     p.add_argument("--epochs", type=int, default=30)
     p.add_argument("--iterations", type=int, default=0, help="overrides --epochs when given")
     p.add_argument("--minutes", type=float, default=0,

@@ -102,7 +102,7 @@ class SynthSet:
         return len(self.labels)
 
     def batch(self, index, generator, augment):
-        """Float RGB 0-1 batch and its labels (list of [n, 5]); flips and colour gains if augment."""
+        """Float RGB 0-1 batch and its labels (list of [n, 5]); flips, colour gains and haze if augment."""
         x = self.images[index].float() / 255
         labels = [self.labels[i].clone() for i in index.tolist()]
         if augment:
@@ -115,5 +115,9 @@ class SynthSet:
             # Water colour and light vary: a gain per channel and an overall one.
             gain = 0.8 + 0.4 * torch.rand(b, 3, 1, 1, generator=generator)
             gain *= 0.75 + 0.5 * torch.rand(b, 1, 1, 1, generator=generator)
-            x = (x * gain).clamp(0, 1)
+            x = x * gain
+            # Murkier water than the renders drew: blend half the images towards a water colour.
+            haze = 0.35 * torch.rand(b, 1, 1, 1, generator=generator) * (torch.rand(b, 1, 1, 1, generator=generator) < 0.5)
+            water = torch.tensor([0.1, 0.45, 0.45]).view(1, 3, 1, 1) * (0.6 + 0.8 * torch.rand(b, 3, 1, 1, generator=generator))
+            x = (x * (1 - haze) + water * haze).clamp(0, 1)
         return x, labels

@@ -1,5 +1,7 @@
 """Target assignment and the loss: centre cells per object, GIoU on boxes, quality focal loss on
-class scores (the target of a positive cell is the IoU its box reaches)."""
+class scores (the target of a positive cell rises with the IoU its box reaches, from a floor: a
+small object's box starts far off, and a target of its IoU alone taught the class scores of
+bottles to stay under any threshold)."""
 
 import torch
 import torch.nn.functional as F
@@ -8,6 +10,8 @@ from .model import STRIDES, decode, grid
 
 # Which stride sees an object, by its longer side in input px (they overlap).
 LEVEL_RANGES = {8: (0.0, 96.0), 16: (48.0, 1e9)}
+# A positive cell's class target: QUALITY_FLOOR + (1 - QUALITY_FLOOR) * IoU.
+QUALITY_FLOOR = 0.25
 
 
 def box_xyxy(b):
@@ -54,7 +58,7 @@ def assign(labels, h, w, stride):
     return torch.stack(out)
 
 
-def detection_loss(raw_levels, labels, classes, box_weight=2.0):
+def detection_loss(raw_levels, labels, classes, box_weight=5.0):
     """Mean loss over the positive cells of the batch; also (box, cls) parts for the log."""
     cls_terms, box_terms, positives = [], [], 0
     flat = torch.cat(labels)
@@ -71,7 +75,7 @@ def detection_loss(raw_levels, labels, classes, box_weight=2.0):
             pred = box_xyxy(boxes[bi, ci])
             iou, g = giou(pred, gt[:, 1:])
             box_terms.append((1 - g).sum())
-            target[bi, ci, gt[:, 0].long()] = iou.detach().clamp(min=0.05)
+            target[bi, ci, gt[:, 0].long()] = QUALITY_FLOOR + (1 - QUALITY_FLOOR) * iou.detach().clamp(min=0)
             positives += len(bi)
         p = torch.sigmoid(logits)
         qfl = F.binary_cross_entropy_with_logits(logits, target, reduction="none") * (p - target).abs().pow(2)

@@ -1,7 +1,10 @@
-"""The detector: a light conv backbone and an anchor-free head on strides 8 and 16.
+"""The detector: a light conv backbone, a top-down fusion of stride 16 into stride 8 (an FPN of
+two levels) and an anchor-free head on both.
 
 Each cell predicts a box (centre offset and size) and one score per class, YOLOv8's way (no
 objectness: the class scores are trained towards the box's IoU, so a score also ranks quality).
+Stride 8 sees the small objects (a distant bottle is 5-15 px at 416x256); the fusion gives its
+cells the context of stride 16's wider receptive field (a long pipe, the seabed around a bottle).
 """
 
 import torch
@@ -13,9 +16,9 @@ CENTRE_RANGE = 3.0
 SIZE_RANGE = 32.0
 
 
-def conv(c_in, c_out, stride=1, k=3):
+def conv(c_in, c_out, stride=1, k=3, pad=None):
     return nn.Sequential(
-        nn.Conv2d(c_in, c_out, k, stride, k // 2, bias=False),
+        nn.Conv2d(c_in, c_out, k, stride, k // 2 if pad is None else pad, bias=False),
         nn.BatchNorm2d(c_out),
         nn.SiLU(inplace=True),
     )
@@ -26,26 +29,32 @@ class Detector(nn.Module):
         super().__init__()
         w = width
         self.classes = classes
+        # A patchify stem straight to /4 (a 4x4 conv of stride 4): full-size layers cost most of
+        # a step's time for what little they add at the objects' sizes.
         self.stem = nn.Sequential(
-            conv(3, w // 2, 2),  # /2
-            conv(w // 2, w, 2),  # /4
+            conv(3, w, 4, k=4, pad=0),  # /4
             conv(w, w),
             conv(w, 2 * w, 2),  # /8
             conv(2 * w, 2 * w),
+            conv(2 * w, 2 * w),
         )
-        self.down = nn.Sequential(conv(2 * w, 4 * w, 2), conv(4 * w, 4 * w))  # /16
+        self.down = nn.Sequential(conv(2 * w, 4 * w, 2), conv(4 * w, 4 * w), conv(4 * w, 4 * w))  # /16
+        # Top-down: stride 16 projected to stride 8's width, upsampled (nearest) and added.
+        self.up = nn.Sequential(nn.Conv2d(4 * w, 2 * w, 1, bias=False), nn.BatchNorm2d(2 * w),
+                                nn.Upsample(scale_factor=2, mode="nearest"))
         outs = 4 + classes
         self.head8 = nn.Sequential(conv(2 * w, 2 * w), nn.Conv2d(2 * w, outs, 1))
         self.head16 = nn.Sequential(conv(4 * w, 2 * w), nn.Conv2d(2 * w, outs, 1))
         for head in (self.head8, self.head16):
             # Start with low scores everywhere (about 1 %): most cells hold nothing.
-            nn.init.constant_(head[1].bias[4:], -4.6)
+            nn.init.constant_(head[-1].bias[4:], -4.6)
 
     def forward(self, x):
         """Raw outputs per stride: [B, 4+nc, H, W] each."""
-        p8 = self.stem(x)
-        p16 = self.down(p8)
-        return [self.head8(p8), self.head16(p16)]
+        c8 = self.stem(x)
+        c16 = self.down(c8)
+        p8 = torch.nn.functional.silu(c8 + self.up(c16))
+        return [self.head8(p8), self.head16(c16)]
 
 
 def grid(h, w, stride, device=None):

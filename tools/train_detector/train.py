@@ -16,7 +16,7 @@ class Ema:
     """An exponential moving average of the weights, ramped up as YOLOv5 does: early weights
     change fast and would drag the average."""
 
-    def __init__(self, model, decay=0.999, ramp=1000):
+    def __init__(self, model, decay=0.999, ramp=200):
         self.model = copy.deepcopy(model).eval()
         self.decay, self.ramp, self.updates = decay, ramp, 0
         for p in self.model.parameters():
