@@ -3,21 +3,22 @@
 # with `scorpion synth`, trains the network with Debian's python3-torch (tools/train_detector),
 # exports it to ONNX and evaluates it with `scorpion eval` on a held-out set (other seed, seabed
 # area, turbidity and light ranges). A benchmark-sized job of about an hour on 2 cores with the
-# defaults; never part of CI.
-#   package-scripts/train-detector.sh [--out DIR] [--sets N] [--epochs E | --minutes M]
+# defaults (docs/benchmarks.md, "Scorpion's own detector"); never part of CI.
+#   package-scripts/train-detector.sh [--out DIR] [--sets N] [--steps K | --minutes M]
 #                                     [--seed S] [--install]
-#   --sets N     training sets of 2000 images each (seeds 1000 .. 1000+N-1; default 3)
-#   --epochs E   passes over them (default 5); --minutes M trains for a wall-clock budget instead
+#   --sets N     training sets of 2000 images each (seeds 1000 .. 1000+N-1; default 2)
+#   --steps K    batches of 16 (default 835, what the shipped model made); --minutes M
+#                trains for a wall-clock budget instead (the schedule follows the time spent)
 #   --install    copies the model and its class file into data/models
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
-out=build/detector sets=3 epochs=5 minutes="" seed=1 install=0
+out=build/detector sets=2 steps=835 minutes="" seed=1 install=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --out) out=$2; shift 2 ;;
     --sets) sets=$2; shift 2 ;;
-    --epochs) epochs=$2; shift 2 ;;
+    --steps) steps=$2; shift 2 ;;
     --minutes) minutes=$2; shift 2 ;;
     --seed) seed=$2; shift 2 ;;
     --install) install=1; shift ;;
@@ -61,10 +62,10 @@ if [ ! -f "$heldout/dataset.json" ]; then
 fi
 wait
 
-budget=(--epochs "$epochs")
+budget=(--iterations "$steps")
 [ -n "$minutes" ] && budget=(--minutes "$minutes")
 (cd tools && nice "$py" -m train_detector "${train_args[@]}" --out "$root/$out/model" \
-  --input 416x256 --channels 24 --seed "$seed" "${budget[@]}")
+  --input 416x256 --channels 32 --warmup 50 --checkpoint-every 100 --seed "$seed" "${budget[@]}")
 
 model="$out/model/scorpion-objects.onnx" names="$out/model/scorpion-objects.names"
 "$scorpion" eval --dataset "$heldout" --detector yolo --option model="$model" \

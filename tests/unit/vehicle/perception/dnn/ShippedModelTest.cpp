@@ -73,10 +73,10 @@ TEST(ShippedModel, FindsTheObjectsOfAHeldOutRenderedSet) {
     evaluator.add(image);
   }
   const auto report = evaluator.report();
-  // Measured on these 40 images with the shipped model (docs/benchmarks.md): mAP@0.5 0.183,
-  // mAP@0.5:0.95 0.103. The margin absorbs OpenCV builds that round differently and still
+  // Measured on these 40 images with the shipped model (docs/benchmarks.md): mAP@0.5 0.224,
+  // mAP@0.5:0.95 0.137. The margin absorbs OpenCV builds that round differently and still
   // fails a model that stopped seeing.
-  constexpr double kMeasured50 = 0.183, kMeasured5095 = 0.103, kMargin = 0.05;
+  constexpr double kMeasured50 = 0.224, kMeasured5095 = 0.137, kMargin = 0.05;
   EXPECT_GE(report.map50, kMeasured50 - kMargin);
   EXPECT_GE(report.map50_95, kMeasured5095 - kMargin / 2);
   for (const auto& c : report.classes) {
