@@ -38,6 +38,7 @@ constexpr std::array<RouteRule, 27> kRoutes{{
     {"DELETE", "/api/v1/users/{name}", Permission::kDestructive},
     {"DELETE", "/api/v1/detections/counts", Permission::kCommand},
     {"POST", "/api/v1/pilot", Permission::kCommand},
+    {"*", "/api/v1/photosphere", Permission::kCommand},  // the pilot's sweep: and the lease
     {"*", "/api/v1/sim/faults/{name}", Permission::kDestructive},   // the instructor: pilot, admin
     {"POST", "/api/v1/alerts/{id}/ack", Permission::kDestructive},  // the pilot's word
     {"GET", "/api/v1/pilot", Permission::kRead},                    // who pilots, who asked
@@ -51,7 +52,7 @@ struct MessageRule {
   Permission needs;
 };
 
-constexpr std::array<MessageRule, 21> kMessages{{
+constexpr std::array<MessageRule, 23> kMessages{{
     {"hello", Permission::kRead},
     {"hello_pilot", Permission::kCommand},  // a hello with role pilot: the seat, never anonymous
     {"webrtc_start", Permission::kRead},
@@ -73,6 +74,8 @@ constexpr std::array<MessageRule, 21> kMessages{{
     {"set_fault", Permission::kDestructive},
     {"clear_fault", Permission::kDestructive},
     {"ack_alert", Permission::kDestructive},
+    {"start_photosphere", Permission::kCommand},  // and the seat, checked after the role
+    {"abort_photosphere", Permission::kCommand},
 }};
 
 }  // namespace
