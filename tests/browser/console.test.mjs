@@ -126,7 +126,10 @@ test('console drives the simulated vehicle and shows what the server reports', {
 
     // A deflected stick makes the server refuse to arm, and the console says why.
     await pilot.evaluate(() => window.__pad.setAxes([0, 0, 0, -1]));
-    await sleep(200);
+    // Arm only once the console has sent the deflected stick: the server judges an arm by the
+    // input it has, and a busy page may send its next input later than any fixed pause.
+    await pilot.waitForFunction(() => window.__sent.some((m) => m.type === 'input' && m.axes[3] === -1));
+    await sleep(100);
     await pilot.click('#arm-btn');
     await pilot.waitForFunction(() => /arm refused/.test(document.getElementById('cmd-status').textContent));
     notes.push(`arm with a deflected stick: ${await pilot.textContent('#cmd-status')}`);
