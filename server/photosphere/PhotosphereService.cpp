@@ -186,7 +186,8 @@ void PhotosphereService::start(const json& body, Done done) {
   intrinsics_ = pipe->intrinsics();
   frames_.clear();
   history_.clear();
-  pending_ = false;
+  owed_ = 0;
+  last_taken_ns_ = 0;
   ControlCommand c;
   c.kind = ControlCommand::Kind::kStartSweep;
   c.sweep = sweep;
@@ -239,14 +240,14 @@ void PhotosphereService::poll() {
     s.progress = snap.sweep_progress;
     s.reason = std::string(snap.sweep_reason.data());
     history_.add({snap.state.t_mono_ns, snap.state.attitude_wxyz, snap.state.position_ned});
-    bool due = tracker_->update(s);
-    if (due) {
-      // A frame still waited for is taken as it is: a newer due frame replaces it.
-      if (pending_) grab_pending();
-      pending_ = true;
-      pending_after_ns_ = snap.state.t_mono_ns;
-    }
-    if (pending_ && grab_pending()) due = true;
+    // Each frame due is owed its own picture, taken at or after the oldest owed came due: a
+    // camera that lags a step (a loaded machine) gives two pictures close together rather
+    // than a sweep a frame short.
+    const int newly = tracker_->update(s);
+    if (newly > 0 && owed_ == 0) pending_after_ns_ = snap.state.t_mono_ns;
+    owed_ += newly;
+    bool due = newly > 0;
+    if (owed_ > 0 && grab_pending()) due = true;
     current_.frames = static_cast<int>(frames_.size());
     current_.frame_count = tracker_->frame_count();
     current_.turned_deg = tracker_->turned_deg();
@@ -255,8 +256,8 @@ void PhotosphereService::poll() {
     // The last frame is grabbed before the sweep ends (it arrives within a camera period or
     // two; a camera that stalls longer gives it up after 1 s).
     if (tracker_->finished() &&
-        (!pending_ || snap.state.t_mono_ns - pending_after_ns_ > 1'000'000'000)) {
-      pending_ = false;
+        (owed_ == 0 || snap.state.t_mono_ns - pending_after_ns_ > 1'000'000'000)) {
+      owed_ = 0;
       finish_sweep();
       return;
     }
@@ -276,6 +277,7 @@ bool PhotosphereService::grab_pending() {
   if (branch == nullptr || !branch->latest().read(f)) return false;
   const std::int64_t t = f.info.t_capture_mono_ns;
   if (t != 0 && t < pending_after_ns_) return false;  // captured before it came due: wait
+  if (t != 0 && t <= last_taken_ns_) return false;    // taken already: wait for the next
   // A frame without a capture time gets the newest attitude.
   auto pose = history_.at(t != 0 ? t : history_.newest_ns());
   if (!pose) {
@@ -293,7 +295,8 @@ bool PhotosphereService::grab_pending() {
   }
   cf.r_world_cam = cam->r_world_cam;
   frames_.push_back(std::move(cf));
-  pending_ = false;
+  last_taken_ns_ = t;
+  if (--owed_ > 0) pending_after_ns_ = t;  // the next owed takes a later picture
   return true;
 }
 

@@ -107,8 +107,9 @@ class PhotosphereService {
   std::optional<SweepTracker> tracker_;
   std::vector<CapturedFrame> frames_;
   AttitudeHistory history_;
-  bool pending_ = false;               // a frame is due and not grabbed yet
-  std::int64_t pending_after_ns_ = 0;  // captured at or after this (the loop's time)
+  int owed_ = 0;                       // frames due and not grabbed yet
+  std::int64_t pending_after_ns_ = 0;  // the oldest owed: captured at or after this (loop time)
+  std::int64_t last_taken_ns_ = 0;     // the capture time of the last picture taken (each once)
   vehicle::image::CameraIntrinsics intrinsics_;
   net::steady_timer timer_;
   std::int64_t last_broadcast_ns_ = 0;

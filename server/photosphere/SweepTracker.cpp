@@ -1,5 +1,6 @@
 #include "server/photosphere/SweepTracker.hpp"
 
+#include <algorithm>
 #include <numbers>
 
 namespace scorpion::server::photosphere {
@@ -8,25 +9,25 @@ namespace {
 constexpr std::uint8_t kRunning = 1, kDone = 2, kAborted = 3;
 }
 
-bool SweepTracker::update(const Sample& s) {
-  if (finished()) return false;
+int SweepTracker::update(const Sample& s) {
+  if (finished()) return 0;
   if (id_ == 0) {
     // A sweep id wraps only after four billion sweeps; any id other than the baseline is new.
-    if (s.sweep_id == baseline_ || s.state == 0) return false;
+    if (s.sweep_id == baseline_ || s.state == 0) return 0;
     id_ = s.sweep_id;
     state_ = State::kRunning;
   }
   if (s.sweep_id != id_) {  // another sweep replaced ours: it ended unseen
     state_ = State::kAborted;
     if (reason_.empty()) reason_ = "replaced";
-    return false;
+    return 0;
   }
   due_ = s.frames_due;
   count_ = s.frame_count;
   turned_rad_ = s.turned_rad;
   progress_ = s.progress;
-  const bool grab = due_ > handled_;
-  if (grab) handled_ = due_;
+  const int newly = due_ > handled_ ? due_ - handled_ : 0;
+  handled_ = std::max(handled_, due_);
   if (s.state == kDone) {
     state_ = State::kDone;
   } else if (s.state == kAborted) {
@@ -37,7 +38,7 @@ bool SweepTracker::update(const Sample& s) {
     reason_ = "stopped";
   }
   // The last frame is due in the cycle the sweep is done: it is still grabbed.
-  return grab && state_ != State::kAborted;
+  return state_ == State::kAborted ? 0 : newly;
 }
 
 double SweepTracker::turned_deg() const {

@@ -6,10 +6,10 @@
 namespace scorpion::server::photosphere {
 
 // Follows one yaw sweep through the control loop's snapshots, pure: which sweep is ours (the
-// first whose id is past the one in force when it was asked for), when a frame is due (each
-// rise of the loop's frames-due count, at most one grab per look even when several came due
-// between two looks) and how it ended. The snapshot's raw fields come in, so it is tested
-// without a loop.
+// first whose id is past the one in force when it was asked for), how many frames came due
+// since the last look (the rise of the loop's frames-due count: a slow look still owes each
+// of them a picture, or the sweep ends a frame short) and how it ended. The snapshot's raw fields
+// come in, so it is tested without a loop.
 class SweepTracker {
  public:
   enum class State : std::uint8_t { kWaiting, kRunning, kDone, kAborted };
@@ -29,8 +29,8 @@ class SweepTracker {
   // baseline_id: the loop's sweep id when the sweep was asked for.
   explicit SweepTracker(std::uint32_t baseline_id) : baseline_(baseline_id) {}
 
-  // One look at the loop; true when a frame should be grabbed now.
-  bool update(const Sample& s);
+  // One look at the loop: how many frames came due since the last look (0 when none).
+  int update(const Sample& s);
 
   [[nodiscard]] State state() const { return state_; }
   [[nodiscard]] bool finished() const {

@@ -1,6 +1,7 @@
 #include "server/video/CameraFeed.hpp"
 
 #include "server/video/CameraJson.hpp"
+#include "vehicle/sim/camera/SyntheticFeed.hpp"
 
 namespace scorpion::server::video {
 
@@ -99,6 +100,13 @@ json CameraFeed::info_json(const CameraCalibration& calibration) const {
   j["intrinsics"] = intrinsics_json(model.intrinsics, model.source);
   if (!model.error.empty()) j["calibration_error"] = model.error;
   j["status"] = status();
+  // The simulator builds its seabed for a few seconds after start (much longer under a
+  // sanitizer): a script that needs the world in view waits for "ready".
+  if (pipeline_ != nullptr) {
+    if (const auto* feed = pipeline_->synthetic_feed(); feed != nullptr) {
+      j["scene"] = feed->showing_world() ? "ready" : "preparing";
+    }
+  }
   std::string error = build_error_;
   if (pipeline_ && error.empty()) error = pipeline_->counters().last_error;
   j["error"] = error;

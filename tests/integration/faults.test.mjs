@@ -171,6 +171,12 @@ test('a camera that dies is reported and comes back without anything restarted b
 
 test('a frozen camera keeps sending the same picture, and moving the vehicle shows it up', async () => {
   const port = Number(new URL(server.url).port);
+  // Frozen on the simulator's stand-in ("preparing the seabed", plain water) there is nothing a
+  // move could show up: the seabed takes 20 s and more to build under a sanitizer.
+  await waitFor(async () => {
+    const r = await rest(server.url, 'GET', '/cameras/wide');
+    return { ok: r.json.scene === 'ready', scene: r.json.scene };
+  }, 90000, "the wide camera's scene ready", 250);
   const { pilot, push } = await armedPilot('turner');
   const at = pilot.mark();
   assert.equal((await rest(server.url, 'PUT', '/sim/faults/camera_frozen', { body: { camera: 'wide' } })).status, 200);
