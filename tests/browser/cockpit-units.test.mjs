@@ -13,6 +13,7 @@ import {
   shapeAxis,
   validateMapping,
 } from '../../web/js/gamepad-mapping.js';
+import { DockPlan, MIN_PANEL_PX, dockCapacity } from '../../web/js/dock-plan.js';
 import { HudModel, TRACE_S, depthSlope } from '../../web/js/hud-model.js';
 import { InputLoop } from '../../web/js/input-loop.js';
 import { PANELS_KEY, PanelState } from '../../web/js/panels.js';
@@ -33,6 +34,27 @@ class MemoryStorage {
     this.m.delete(k);
   }
 }
+
+describe('DockPlan', () => {
+  const DOCK = ['detections', 'thrusters', 'alerts', 'telemetry', 'position', 'mapping'];
+  test('the dock holds as many panels as its height gives a usable size, two columns upright', () => {
+    assert.equal(dockCapacity({ height: 678, columns: 1 }), 3); // 1366x768 and 1024x768 beside the video
+    assert.equal(dockCapacity({ height: 1017, columns: 1 }), 5); // 1920x1080
+    assert.equal(dockCapacity({ height: 460, columns: 2 }), 4); // 768x1024 under the video
+    assert.equal(dockCapacity({ height: MIN_PANEL_PX - 20, columns: 1 }), 1, 'always one');
+  });
+  test('the panels brought forward last are shown, in dock order; the rest wait in the tray', () => {
+    const plan = new DockPlan();
+    for (const id of ['detections', 'thrusters', 'alerts', 'position', 'mapping']) plan.bringForward(id);
+    assert.deepEqual(plan.split(DOCK, 3), { shown: ['alerts', 'position', 'mapping'], tray: ['detections', 'thrusters'] });
+    plan.bringForward('detections');
+    assert.deepEqual(plan.split(DOCK, 3), { shown: ['detections', 'position', 'mapping'], tray: ['thrusters', 'alerts'] });
+    plan.close('position');
+    assert.deepEqual(plan.split(DOCK, 3), { shown: ['detections', 'alerts', 'mapping'], tray: ['thrusters'] });
+    assert.deepEqual(plan.split(DOCK, 10), { shown: ['detections', 'thrusters', 'alerts', 'mapping'], tray: [] });
+    assert.deepEqual(new DockPlan().split(DOCK, 3), { shown: [], tray: [] });
+  });
+});
 
 describe('PanelState', () => {
   test('defaults until the browser remembers a choice, then the choice', () => {

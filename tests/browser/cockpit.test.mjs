@@ -115,9 +115,30 @@ test('cockpit: layout at four sizes, HUD, panels, H, mapping editor, observer', 
     await pilot.click('#panel-menu summary');
     for (const id of ['thrusters', 'position', 'telemetry', 'mapping']) await pilot.check(`#panel-switches input[data-panel="${id}"]`);
     await pilot.click('#panel-menu summary');
-    assert.equal(await pilot.isVisible('#panel-thrusters'), true);
-    assert.deepEqual(await layoutProblems(pilot), [], 'seven panels open at 1366x768');
-    await pilot.screenshot({ path: path.join(ARTIFACTS, 'cockpit-pilot-many-panels.png') });
+    // Seven open: the dock shows what its height holds, the panels opened last; the others wait
+    // in its tray, and the video keeps its size (at 1024x768 too).
+    const videoShare = async () => pilot.evaluate(() =>
+      document.getElementById('video-panel').getBoundingClientRect().width / window.innerWidth);
+    const tray = async () => pilot.$$eval('#dock-tray button', (b) => b.map((x) => x.dataset.panel));
+    for (const [w, h] of [[1366, 768], [1024, 768], [768, 1024]]) {
+      await pilot.setViewportSize({ width: w, height: h });
+      await pilot.waitForTimeout(300);
+      assert.deepEqual(await layoutProblems(pilot), [], `seven panels open at ${w}x${h}`);
+      if (w > h) assert.ok(await videoShare() > 0.65, `the video keeps its width at ${w}x${h}: ${await videoShare()}`);
+      assert.equal(await pilot.isVisible('#panel-mapping'), true, `the panel opened last is shown at ${w}x${h}`);
+      assert.ok((await tray()).includes('detections'), `the panel used least recently waits in the tray at ${w}x${h}`);
+      await pilot.screenshot({ path: path.join(ARTIFACTS, `cockpit-pilot-many-panels-${w}x${h}.png`) });
+    }
+    await pilot.setViewportSize({ width: 1366, height: 768 });
+    await pilot.waitForTimeout(300);
+    assert.equal(await pilot.isVisible('#panel-thrusters'), false, 'opened before three others: in the tray');
+    await pilot.click('#dock-tray button[data-panel="thrusters"]');
+    assert.equal(await pilot.isVisible('#panel-thrusters'), true, 'brought forward from the tray');
+    assert.ok(!(await tray()).includes('thrusters'));
+    assert.deepEqual(await layoutProblems(pilot), [], 'after bringing a panel forward');
+    // The tool bar's button brings a waiting panel forward rather than closing it.
+    await pilot.click('#video-tools button[data-tool="detections"]');
+    assert.equal(await pilot.isVisible('#panel-detections'), true, 'the detections tool shows its waiting panel');
 
     // H: only the video and the HUD; H again brings the rest back.
     await pilot.keyboard.press('KeyH');

@@ -50,7 +50,7 @@ export class CockpitLayout {
   togglePanelTool(id) {
     if (!this.panels.panels.has(id)) return;
     const b = this.tools.register(id, { onClick: () => this.panels.toggle(id), title: `open or close ${id}` });
-    const show = () => b.setAttribute('aria-pressed', String(this.panels.isOpen(id)));
+    const show = () => b.setAttribute('aria-pressed', String(this.panels.isShown(id)));
     this.panels.panels.get(id).box.addEventListener('change', show);
     b.addEventListener('click', show);
     this.panels.panels.get(id).el.querySelector('.panel-close')?.addEventListener('click', show);
