@@ -19,6 +19,8 @@ packages=(
   python3-numpy python3-decorator liblbfgsb0 python3-onnx
   libsodium-dev clang-14 libfuzzer-14-dev
 )
+# docs/scripting.md's walk-through (and its test) reads the answers with jq.
+packages+=(jq)
 # The topside Janus (docs/scale-out.md): janus for its test, janus.js that scorpiond serves.
 packages+=(janus libjs-janus-gateway)
 # The manipulators' GPIO enables (libgpiod) on the Pi and in the build everywhere.

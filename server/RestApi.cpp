@@ -350,6 +350,7 @@ const std::vector<RestApi::Route>& RestApi::routes() {
       // Perception (server/perception): answered in its own block of handle().
       {"GET", "/api/v1/detections/counts"},
       {"DELETE", "/api/v1/detections/counts"},
+      {"GET", "/api/v1/detections/{camera}"},
       // Accounts (server/auth): answered by AuthService before a request reaches handle().
       {"POST", "/api/v1/login"},
       {"POST", "/api/v1/logout"},
@@ -394,6 +395,12 @@ void RestApi::handle(const Request& req, Respond respond) {
       (method == "GET" || method == "DELETE")) {
     if (method == "DELETE") perception_->reset_counts();  // a new dive starts from nothing
     respond(json_response(req, http::status::ok, perception_->counts_json().dump()));
+    return;
+  }
+  if (constexpr std::string_view kLatest = "/api/v1/detections/";
+      perception_ != nullptr && method == "GET" && path.rfind(kLatest, 0) == 0 &&
+      path.find('/', kLatest.size()) == std::string::npos && path.size() > kLatest.size()) {
+    perception_->latest_detections(req, path.substr(kLatest.size()), respond);
     return;
   }
   if (perception_ != nullptr && perception_->handle(req, path, respond)) return;

@@ -123,7 +123,29 @@ void PerceptionService::publish(const vp::DetectorWorker::Result& r) {
     bool& had = had_detections_[camera];
     if (any || had) hub_.broadcast_detections(camera, *msg);
     had = any;
+    latest_[camera] = msg;
   });
+}
+
+void PerceptionService::latest_detections(const Request& req, const std::string& camera,
+                                          const Respond& respond) {
+  const auto error = [&](http::status status, const char* code, const std::string& message) {
+    respond(json_response(req, status,
+                          proto::rest_error(proto::FieldError{code, message, "camera"}).dump()));
+  };
+  if (live_.find(camera) == live_.end()) {
+    error(http::status::not_found, "not_found",
+          "camera '" + camera +
+              "' runs no detectors: GET /api/v1/perception lists the cameras that do");
+    return;
+  }
+  const auto it = latest_.find(camera);
+  if (it == latest_.end()) {
+    error(http::status::service_unavailable, "no_detections_yet",
+          "camera '" + camera + "' has not finished a frame yet: ask again in a second");
+    return;
+  }
+  respond(json_response(req, http::status::ok, it->second->dump()));
 }
 
 nlohmann::json PerceptionService::counts_json() const {

@@ -65,6 +65,9 @@ class PerceptionService {
   // (`GET /api/v1/detections/counts`); any thread.
   [[nodiscard]] nlohmann::json counts_json() const;
   void reset_counts();  // a new dive
+  // GET /api/v1/detections/{camera}: the newest detections message of a camera with
+  // detectors, as /ws sends it (its t_capture_us tells its age). Network thread.
+  void latest_detections(const Request& req, const std::string& camera, const Respond& respond);
   // The dive's detection log, or none: every camera's tracked results go to it as well, on the
   // workers' threads (the log never makes them wait). Any thread.
   void set_detection_log(std::shared_ptr<recording::DetectionLog> log);
@@ -98,7 +101,10 @@ class PerceptionService {
   vehicle::media::CameraSet& cameras_;
   std::vector<std::unique_ptr<vehicle::perception::DetectorWorker>> workers_;
   std::map<std::string, bool> had_detections_;  // network thread: per camera
-  std::map<std::string, Live> live_;            // network thread: per camera with a worker
+  // The newest detections message per camera, empty or not (GET /api/v1/detections/{camera}).
+  // Network thread.
+  std::map<std::string, std::shared_ptr<const nlohmann::json>> latest_;
+  std::map<std::string, Live> live_;  // network thread: per camera with a worker
   std::map<std::string, std::unique_ptr<CameraTracking>> tracking_;  // built in start()
   std::vector<std::thread> loaders_;  // model loads (never on the network thread)
   std::vector<vehicle::perception::dnn::YoloConfig> configured_models_;  // from start()

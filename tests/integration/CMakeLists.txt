@@ -43,3 +43,8 @@ add_test(NAME integration.pilot_handover
          COMMAND ${NODE_EXECUTABLE} --test --test-reporter=spec ${CMAKE_CURRENT_SOURCE_DIR}/pilot_handover.test.mjs)
 set_tests_properties(integration.pilot_handover PROPERTIES LABELS integration TIMEOUT 180
   ENVIRONMENT "SCORPIOND=$<TARGET_FILE:scorpiond>;SCORPION_CLI=$<TARGET_FILE:scorpion>;${SCORPION_TEST_ENV}")
+# docs/scripting.md's dive, run as written with curl and jq (auth on).
+add_test(NAME integration.scripting
+         COMMAND ${NODE_EXECUTABLE} --test --test-reporter=spec ${CMAKE_CURRENT_SOURCE_DIR}/scripting.test.mjs)
+set_tests_properties(integration.scripting PROPERTIES LABELS integration TIMEOUT 180
+  ENVIRONMENT "SCORPIOND=$<TARGET_FILE:scorpiond>;SCORPION_CLI=$<TARGET_FILE:scorpion>;${SCORPION_TEST_ENV}")

@@ -70,3 +70,23 @@ test('the ball keeps its track id while in view and is counted; DELETE starts th
   const put = await api('PUT', '/detections/counts');
   assert.equal(put.status, 405);
 });
+
+test("GET /detections/{camera}: the newest detections message, the same as /ws sends; an unknown camera is 404", async () => {
+  const validate = schemaValidators().detections;
+  let r;
+  for (let i = 0; i < 50; i++) {
+    r = await api('GET', '/detections/front');
+    if (r.status === 200 && r.body.objects.length > 0) break;
+    await sleep(100);
+  }
+  assert.equal(r.status, 200, JSON.stringify(r.body));
+  assert.ok(validate(r.body), JSON.stringify(validate.errors));
+  assert.equal(r.body.camera, 'front');
+  assert.ok(r.body.objects.some((o) => o.cls === 'ball'), JSON.stringify(r.body.objects));
+  const again = await api('GET', '/detections/front');
+  assert.ok(again.body.seq >= r.body.seq, 'newer or the same frame');
+  const none = await api('GET', '/detections/aft');
+  assert.equal(none.status, 404);
+  assert.equal(none.body.error.field, 'camera');
+  assert.match(none.body.error.message, /runs no detectors.*GET \/api\/v1\/perception/);
+});
