@@ -192,8 +192,11 @@ test('a slow client skips frames and never slows a normal client; closing a clie
   assert.ok(n1 - n0 >= 0.85 * encoded - 2, `the normal client got ${n1 - n0} of ${encoded} frames`);
   const size = normal.parts.at(-1).size;
   assert.ok(size > 50000, `noise JPEGs are large (${size} bytes), so the slow client cannot keep up`);
-  const slowStats = s1.clients.find((c) => c.open && c.id !== s1.clients.find((x) => x.open)?.id) ??
-    s1.clients.filter((c) => c.open).sort((a, b) => a.frames_sent - b.frames_sent)[0];
+  // The slow one is the open client that was sent least (which of the two connected first
+  // depends on how fast python starts on a loaded machine).
+  const open = s1.clients.filter((c) => c.open);
+  assert.equal(open.length, 2, JSON.stringify(s1.clients));
+  const slowStats = open.sort((a, b) => a.frames_sent - b.frames_sent)[0];
   assert.ok(slowStats.frames_skipped > slowStats.frames_sent,
     `slow client: sent ${slowStats.frames_sent}, skipped ${slowStats.frames_skipped}`);
   assert.ok(Number(slowOut) >= 1, 'the slow client still got frames');
