@@ -35,6 +35,7 @@ add_library(scorpion_server STATIC
   recording/ByteRange.cpp
   recording/DetectionCsv.cpp
   recording/DetectionLog.cpp
+  recording/RowFileWriter.cpp
   recording/DownloadSession.cpp
   recording/RecordingService.cpp
   webrtc/WebRtcMessages.cpp
@@ -49,6 +50,9 @@ add_library(scorpion_server STATIC
   alerts/AlertBook.cpp
   alerts/AlertsConfig.cpp
   faults/FaultService.cpp
+  missionlog/EventCsv.cpp
+  missionlog/MissionLogService.cpp
+  missionlog/TelemetryCsv.cpp
   photosphere/AttitudeHistory.cpp
   photosphere/PhotosphereService.cpp
   photosphere/PhotosphereStore.cpp

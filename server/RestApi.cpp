@@ -13,6 +13,7 @@
 #include "server/faults/FaultService.hpp"
 #include "server/janus/JanusService.hpp"
 #include "server/manipulator/ManipulatorService.hpp"
+#include "server/missionlog/MissionLogService.hpp"
 #include "server/perception/PerceptionService.hpp"
 #include "server/photosphere/PhotosphereService.hpp"
 #include "server/recording/RecordingService.hpp"
@@ -369,6 +370,10 @@ const std::vector<RestApi::Route>& RestApi::routes() {
       {"GET", "/api/v1/photosphere"},
       {"POST", "/api/v1/photosphere"},
       {"DELETE", "/api/v1/photosphere"},
+      // The mission logs (server/missionlog): answered in their own block of handle().
+      {"GET", "/api/v1/logs"},
+      {"GET", "/api/v1/logs/{dive}/{file}"},
+      {"DELETE", "/api/v1/logs/{dive}"},
       {"GET", "/api/v1/photospheres"},
       {"GET", "/api/v1/photospheres/{id}.jpg"},
   };
@@ -406,6 +411,7 @@ void RestApi::handle(const Request& req, Respond respond) {
   if (perception_ != nullptr && perception_->handle(req, path, respond)) return;
   if (faults_ != nullptr && faults_->handle(req, path, respond)) return;
   if (photosphere_ != nullptr && photosphere_->handle(req, path, respond)) return;
+  if (missionlog_ != nullptr && missionlog_->handle(req, path, respond)) return;
 
   bool path_known = false;
   bool method_known = false;

@@ -34,6 +34,9 @@ class PerceptionService;
 namespace auth {
 class AuthService;
 }
+namespace missionlog {
+class MissionLogService;
+}
 namespace photosphere {
 class PhotosphereService;
 }
@@ -61,6 +64,7 @@ class RestApi {
   void set_faults(faults::FaultService* f) { faults_ = f; }
   // The photosphere (POST/DELETE/GET /api/v1/photosphere, GET /api/v1/photospheres...).
   void set_photosphere(photosphere::PhotosphereService* p) { photosphere_ = p; }
+  void set_missionlog(missionlog::MissionLogService* m) { missionlog_ = m; }
 
   // The routes this server really serves (tested against proto/openapi.json).
   static const std::vector<Route>& routes();
@@ -99,6 +103,7 @@ class RestApi {
   manipulator::ManipulatorService* manipulators_ = nullptr;
   faults::FaultService* faults_ = nullptr;
   photosphere::PhotosphereService* photosphere_ = nullptr;
+  missionlog::MissionLogService* missionlog_ = nullptr;
   PilotHandover* handover_ = nullptr;
   janus::JanusService* janus_ = nullptr;
   // Dry runs get a solver of their own: the control loop's is never touched from here.

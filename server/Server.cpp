@@ -59,6 +59,7 @@ Server::Server(net::io_context& ioc, const ServerConfig& cfg, vehicle::control::
       faults_(ioc, gateway_, hub_, video_, cfg),
       janus_(cameras_, clock, cfg.janus),
       photosphere_(ioc, gateway_, hub_, cameras_, cfg),
+      missionlog_(ioc, gateway_, cfg),
       rest_(gateway_, hub_, cfg, &video_, &webrtc_, &recordings_, &perception_),
       files_(cfg.web_root.empty() ? std::string(SCORPION_WEB_ROOT) : cfg.web_root),
       janus_js_(kJanusJsDir),
@@ -72,6 +73,7 @@ Server::Server(net::io_context& ioc, const ServerConfig& cfg, vehicle::control::
   rest_.set_handover(&handover_);
   rest_.set_janus(&janus_);
   rest_.set_photosphere(&photosphere_);
+  rest_.set_missionlog(&missionlog_);
   hub_.set_photosphere(&photosphere_);
 }
 
@@ -98,6 +100,7 @@ void Server::start() {
   port_ = acceptor_.local_endpoint().port();
   gateway_.start();
   hub_.start();
+  missionlog_.start();
   manipulators_.start();
   handover_.start();
   do_accept();
@@ -120,6 +123,7 @@ void Server::shutdown() {
   perception_.stop();
   manipulators_.stop();
   handover_.stop();
+  missionlog_.stop();  // the dive in progress written and synced
   cameras_.end_streams();
   video_.stop();
   gateway_.stop();

@@ -16,6 +16,7 @@
 #include "server/faults/FaultService.hpp"
 #include "server/janus/JanusService.hpp"
 #include "server/manipulator/ManipulatorService.hpp"
+#include "server/missionlog/MissionLogService.hpp"
 #include "server/perception/PerceptionService.hpp"
 #include "server/photosphere/PhotosphereService.hpp"
 #include "server/recording/RecordingService.hpp"
@@ -79,7 +80,9 @@ class Server {
   manipulator::ManipulatorService manipulators_;  // its own 100 Hz thread
   faults::FaultService faults_;                   // the simulator's instructor tools
   janus::JanusService janus_;                     // RTP to the topside Janus; its own thread
-  photosphere::PhotosphereService photosphere_;   // the sweep, and stitching on its own thread
+  photosphere::PhotosphereService photosphere_;
+  missionlog::MissionLogService missionlog_;  // a folder per dive: telemetry, events   // the
+                                              // sweep, and stitching on its own thread
   RestApi rest_;
   StaticFiles files_;
   StaticFiles janus_js_;  // Debian's libjs-janus-gateway, served from this origin

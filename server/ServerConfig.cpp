@@ -300,6 +300,28 @@ const std::vector<Key>& keys() {
           "GET /api/v1/cameras publishes a camera's file once it exists; empty = none",
           [](auto& c) -> auto& { return c.calibration_dir; }),
       bound(
+          "mission_log", "dir", "string", 0, 0,
+          "folder of the mission logs, one folder per dive: telemetry.csv, events.csv "
+          "(docs/missionlog.md; created when missing)",
+          [](auto& c) -> auto& { return c.mission_log_dir; }),
+      bound(
+          "mission_log", "start", "enum:arm,always,off", 0, 0,
+          "when a dive's log opens: arm = on arming; always = at start-up too (the deck checks "
+          "are logged); off = no mission log",
+          [](auto& c) -> auto& { return c.mission_log_start; }),
+      bound(
+          "mission_log", "telemetry_hz", "number", 0.1, 100,
+          "telemetry rows a second in telemetry.csv",
+          [](auto& c) -> auto& { return c.mission_log_telemetry_hz; }),
+      bound(
+          "mission_log", "end_after_disarm_s", "number", 0, 3600,
+          "a dive's log closes this long after a disarm (arming again before goes on in it)",
+          [](auto& c) -> auto& { return c.mission_log_end_after_disarm_s; }),
+      bound(
+          "mission_log", "rotate_mb", "number", 0.01, 4096,
+          "a log file past this size goes on in the next one (telemetry.1.csv, ...)",
+          [](auto& c) -> auto& { return c.mission_log_rotate_mb; }),
+      bound(
           "photosphere", "dir", "string", 0, 0,
           "folder the photospheres are kept in, one folder each: the sweep's frames, pano.jpg "
           "and photosphere.json (created when missing)",

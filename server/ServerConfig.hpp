@@ -46,6 +46,14 @@ struct ServerConfig {
   std::string photosphere_dir = "photospheres";
   int photosphere_max_width = 4096;
   std::string webrtc_test_camera;  // id of an extra test-pattern camera (benches, tests)
+  // The mission log (server/missionlog): one folder per dive under mission_log_dir. A dive
+  // opens when the vehicle is armed (start "arm"), or at start-up too ("always"; "off": none),
+  // and closes end_after_disarm_s after a disarm; a file past rotate_mb goes on in a new one.
+  std::string mission_log_dir = "logs";
+  std::string mission_log_start = "arm";
+  double mission_log_telemetry_hz = 10;
+  double mission_log_end_after_disarm_s = 30;
+  double mission_log_rotate_mb = 64;
   // The `mavlink` section: the Pixhawk's link and scorpiond as its ground station (used when
   // backend is ardusub).
   std::string mavlink_url = "serial:/dev/ttyACM0:115200";

@@ -3,6 +3,8 @@
 #include <iostream>
 
 #include "proto/ServerMessages.hpp"
+#include "vehicle/control/ControlMode.hpp"
+#include "vehicle/sim/faults/FaultKind.hpp"
 
 namespace scorpion::server {
 
@@ -60,8 +62,51 @@ void VehicleGateway::stop() {
   timer_.cancel();
 }
 
+namespace {
+
+// A command in words, for the mission log.
+std::string command_words(const ControlCommand& c) {
+  using K = ControlCommand::Kind;
+  switch (c.kind) {
+    case K::kArm:
+      return "arm";
+    case K::kDisarm:
+      return "disarm";
+    case K::kSetMode:
+      return "set_mode " + std::string(vehicle::control::to_string(c.mode));
+    case K::kSetThrusterEnabled:
+      return "set_thruster " + std::to_string(c.thruster) + (c.enabled ? " on" : " off");
+    case K::kSetTuning:
+      return "set_parameters";
+    case K::kSetFault:
+      return "set_fault " + std::string(vehicle::sim::faults::to_string(c.fault));
+    case K::kClearFault:
+      return "clear_fault " + std::string(vehicle::sim::faults::to_string(c.fault));
+    case K::kStartSweep:
+      return "start_sweep";
+    case K::kAbortSweep:
+      return "abort_sweep";
+    case K::kInput:
+      return "input";
+    case K::kPilotChanged:
+      return "pilot_changed";
+    case K::kPilotLost:
+      return "pilot_lost";
+  }
+  return "command";
+}
+
+}  // namespace
+
 void VehicleGateway::command(ControlCommand cmd, Done done) {
   cmd.id = next_id_++;
+  if (!command_listeners_.empty()) {
+    // Told before the caller, so a log has the command before what it caused.
+    done = [this, words = command_words(cmd), d = std::move(done)](const ControlEvent& e) {
+      for (const auto& l : command_listeners_) l(words, e);
+      d(e);
+    };
+  }
   if (!loop_.submit(cmd)) {
     ControlEvent e;
     e.kind = ControlEvent::Kind::kCommandResult;
@@ -87,14 +132,14 @@ void VehicleGateway::pilot_changed() {
   ControlCommand c;
   c.kind = ControlCommand::Kind::kPilotChanged;
   loop_.submit(c);
-  if (pilot_listener_) pilot_listener_();
+  tell_pilot();
 }
 
 void VehicleGateway::pilot_lost() {
   ControlCommand c;
   c.kind = ControlCommand::Kind::kPilotLost;
   loop_.submit(c);
-  if (pilot_listener_) pilot_listener_();
+  tell_pilot();
 }
 
 void VehicleGateway::raise_alert(vehicle::safety::AlertSeverity sev, std::string_view code,
@@ -129,7 +174,7 @@ std::optional<proto::FieldError> VehicleGateway::acknowledge_alert(std::uint64_t
     return err;
   }
   std::clog << "scorpiond: alert " << alert_id << " acknowledged by " << by << "\n";
-  if (alert_listener_) alert_listener_(msg);
+  tell_alert(msg);
   return std::nullopt;
 }
 
@@ -149,10 +194,10 @@ void VehicleGateway::dispatch(const ControlEvent& e, std::uint64_t seq) {
     std::clog << "scorpiond: alert " << msg["id"] << " " << msg["severity"].get<std::string>()
               << " " << msg["code"].get<std::string>() << (e.alert_active ? "" : " cleared") << ": "
               << msg["message"].get<std::string>() << "\n";
-    if (alert_listener_) alert_listener_(msg);
+    tell_alert(msg);
     return;
   }
-  if (listener_) listener_(e, seq);
+  for (const auto& l : listeners_) l(e, seq);
 }
 
 void VehicleGateway::poll() {
@@ -185,7 +230,7 @@ void VehicleGateway::poll() {
   }
   if (lease_.expire_rest(now)) pilot_lost();
   for (const auto& m : alerts_.due_repeats(now)) {
-    if (alert_listener_) alert_listener_(m);
+    tell_alert(m);
   }
   if (stopped_) return;
   timer_.expires_after(std::chrono::milliseconds(5));

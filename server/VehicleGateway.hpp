@@ -4,6 +4,7 @@
 #include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "server/Net.hpp"
 #include "server/ParameterTable.hpp"
@@ -23,6 +24,10 @@ class VehicleGateway {
   using Done = std::function<void(const vehicle::control::ControlEvent&)>;
   using Listener = std::function<void(const vehicle::control::ControlEvent&, std::uint64_t seq)>;
   using PilotListener = std::function<void()>;
+  // A command the loop answered (or refused): what it was, in words ("set_mode depth_hold"), and
+  // the answer. Network thread.
+  using CommandListener =
+      std::function<void(const std::string& command, const vehicle::control::ControlEvent& answer)>;
   // An alert message (raised, repeated, cleared) or an alert_ack, for every client.
   using AlertListener = std::function<void(const nlohmann::json&)>;
 
@@ -67,9 +72,11 @@ class VehicleGateway {
   void raise_condition(vehicle::safety::AlertSeverity sev, std::string_view code,
                        std::string_view message, bool active);
 
-  void on_event(Listener l) { listener_ = std::move(l); }
-  void on_pilot(PilotListener l) { pilot_listener_ = std::move(l); }
-  void on_alert(AlertListener l) { alert_listener_ = std::move(l); }
+  // Listeners, each added to those before (the hub, the mission log), called in that order.
+  void on_event(Listener l) { listeners_.push_back(std::move(l)); }
+  void on_pilot(PilotListener l) { pilot_listeners_.push_back(std::move(l)); }
+  void on_alert(AlertListener l) { alert_listeners_.push_back(std::move(l)); }
+  void on_command(CommandListener l) { command_listeners_.push_back(std::move(l)); }
   [[nodiscard]] const vehicle::core::Clock& clock() const { return clock_; }
   // The running value (parameters may have changed it since start-up).
   [[nodiscard]] double input_timeout_s() const { return params_.config().control.input_timeout_s; }
@@ -94,9 +101,16 @@ class VehicleGateway {
   };
   std::map<std::uint64_t, Pending> pending_;
   alerts::AlertBook alerts_;
-  Listener listener_;
-  AlertListener alert_listener_;
-  PilotListener pilot_listener_;
+  void tell_alert(const nlohmann::json& msg) const {
+    for (const auto& l : alert_listeners_) l(msg);
+  }
+  void tell_pilot() const {
+    for (const auto& l : pilot_listeners_) l();
+  }
+  std::vector<Listener> listeners_;
+  std::vector<AlertListener> alert_listeners_;
+  std::vector<PilotListener> pilot_listeners_;
+  std::vector<CommandListener> command_listeners_;
   bool stopped_ = false;
 };
 

@@ -16,7 +16,7 @@ struct RouteRule {
 
 // First match wins; a route not listed needs kRead for GET and kCommand otherwise, so a route
 // added later is never open by accident.
-constexpr std::array<RouteRule, 28> kRoutes{{
+constexpr std::array<RouteRule, 29> kRoutes{{
     {"POST", "/api/v1/login", Permission::kPublic},
     {"POST", "/api/v1/logout", Permission::kPublic},
     {"GET", "/api/v1/auth", Permission::kPublic},
@@ -26,6 +26,7 @@ constexpr std::array<RouteRule, 28> kRoutes{{
     {"POST", "/api/v1/measure", Permission::kRead},                 // reads a frame, moves nothing
     {"DELETE", "/api/v1/recordings/active", Permission::kCommand},  // stops, deletes nothing
     {"DELETE", "/api/v1/recordings/{name}", Permission::kDestructive},
+    {"DELETE", "/api/v1/logs/{dive}", Permission::kDestructive},
     {"DELETE", "/api/v1/logs/{name}", Permission::kDestructive},
     {"PUT", "/api/v1/parameters/{name}", Permission::kDestructive},
     {"PUT", "/api/v1/thrusters/{index}", Permission::kDestructive},

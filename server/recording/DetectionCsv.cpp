@@ -1,6 +1,6 @@
 #include "server/recording/DetectionCsv.hpp"
 
-#include <charconv>
+#include "server/recording/CsvText.hpp"
 
 namespace scorpion::server::recording {
 
@@ -9,16 +9,12 @@ namespace {
 using vehicle::image::Detection;
 
 void append_number(std::string& out, float v, int decimals) {
-  char buf[48];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, decimals);
-  out.append(buf, r.ptr);
+  CsvText::number(out, v, decimals);
 }
 
 template <typename Int>
 void append_int(std::string& out, Int v) {
-  char buf[24];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  out.append(buf, r.ptr);
+  CsvText::integer(out, v);
 }
 
 void append_points(std::string& out, const std::vector<Detection::Point>& points) {
@@ -38,16 +34,7 @@ std::string DetectionCsv::header() {
 }
 
 void DetectionCsv::append_field(std::string& out, std::string_view text) {
-  if (text.find_first_of(",\"\r\n") == std::string_view::npos) {
-    out += text;
-    return;
-  }
-  out += '"';
-  for (const char c : text) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  out += '"';
+  CsvText::field(out, text);
 }
 
 void DetectionCsv::append_rows(std::string& out, std::string_view camera,

@@ -1,0 +1,1 @@
+scorpion_add_unit_test(server.missionlog MissionLogCsvTest.cpp)
