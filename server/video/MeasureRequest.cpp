@@ -1,6 +1,7 @@
 #include "server/video/MeasureRequest.hpp"
 
 #include <cmath>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 namespace scorpion::server::video {
@@ -53,6 +54,10 @@ std::optional<MeasureRequest> MeasureRequest::parse(const std::string& body,
   const json* ref = f.object("ref", true);
   const json* targets = f.array("targets", true, kMaxTargets);
   f.boolean("refine", r.refine, false);
+  long long seq = 0;
+  if (f.integer("frame_seq", seq, false, 1, std::numeric_limits<long long>::max()) && seq > 0) {
+    r.frame_seq = static_cast<std::uint64_t>(seq);
+  }
   if (!f.ok()) {
     error = *f.error();
     return std::nullopt;

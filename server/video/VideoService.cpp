@@ -4,7 +4,9 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 
 #include "proto/ServerMessages.hpp"
 #include "server/RestApi.hpp"
@@ -249,10 +251,13 @@ void VideoService::start_stream(tcp::socket socket, const Request& req) {
 
 void VideoService::handle_http(const Request& req, Respond respond) {
   const std::string path = target_path(req);
-  constexpr std::string_view kPre = "/video/", kSnap = "/snapshot.jpg";
-  if (path.rfind(kPre, 0) == 0 && path.size() > kPre.size() + kSnap.size() &&
-      path.compare(path.size() - kSnap.size(), kSnap.size(), kSnap) == 0) {
-    const std::string id = path.substr(kPre.size(), path.size() - kPre.size() - kSnap.size());
+  constexpr std::string_view kPre = "/video/", kSnap = "/snapshot.jpg", kFrame = "/frame.jpg";
+  for (const std::string_view suffix : {kSnap, kFrame}) {
+    if (path.rfind(kPre, 0) != 0 || path.size() <= kPre.size() + suffix.size() ||
+        path.compare(path.size() - suffix.size(), suffix.size(), suffix) != 0) {
+      continue;
+    }
+    const std::string id = path.substr(kPre.size(), path.size() - kPre.size() - suffix.size());
     const auto feed = find(id);
     if (!feed) {
       respond(error_response(req, http::status::not_found, "camera_not_found",
@@ -264,13 +269,121 @@ void VideoService::handle_http(const Request& req, Respond respond) {
                              "only GET is allowed on " + path));
       return;
     }
-    snapshot(req, feed, wants_overlay(req), std::move(respond));
+    if (suffix == kFrame) {
+      kept_frame(req, feed, std::move(respond));
+    } else {
+      snapshot(req, feed, wants_overlay(req), std::move(respond));
+    }
     return;
   }
   respond(error_response(req, http::status::not_found, "not_found",
                          "no such video path: " + path +
                              " (streams are /video/<camera>.mjpg, snapshots "
-                             "/video/<camera>/snapshot.jpg)"));
+                             "/video/<camera>/snapshot.jpg, kept frames "
+                             "/video/<camera>/frame.jpg?seq=N)"));
+}
+
+std::optional<Response> VideoService::find_kept(const Request& req, const std::string& camera,
+                                                const vehicle::media::FrameBranch* frames,
+                                                std::uint64_t seq, const std::string& field,
+                                                vehicle::media::capture::FrameRing::Frame& out) {
+  using Lookup = vehicle::media::capture::FrameRing::Lookup;
+  const auto found = frames == nullptr ? Lookup::kEmpty
+                     : seq == 0 ? (frames->ring().newest(out) ? Lookup::kFound : Lookup::kEmpty)
+                                : frames->ring().find(seq, out);
+  if (found == Lookup::kFound) return std::nullopt;
+  const auto span =
+      frames == nullptr ? vehicle::media::capture::FrameRing::Span{} : frames->ring().span();
+  const auto seconds = frames == nullptr ? 0.0 : frames->ring().limits().max_age_ns / 1e9;
+  char kept_s[16];
+  std::snprintf(kept_s, sizeof kept_s, "%.0f", seconds);
+  const std::string which = field + " " + std::to_string(seq) + " of camera '" + camera + "'";
+  const std::string now_kept =
+      "seq " + std::to_string(span.oldest_seq) + "-" + std::to_string(span.newest_seq) + " now";
+  switch (found) {
+    case Lookup::kGone:
+      return json_response(req, http::status::gone,
+                           proto::rest_error({"frame_gone",
+                                              which +
+                                                  " is no longer kept: the server keeps the "
+                                                  "last " +
+                                                  kept_s + " s of frames (" + now_kept +
+                                                  "); freeze the picture again and measure on it",
+                                              field})
+                               .dump());
+    case Lookup::kNotYet:
+      return json_response(
+          req, http::status::not_found,
+          proto::rest_error({"frame_not_found",
+                             which + " was never captured: the newest is seq " +
+                                 std::to_string(span.newest_seq) +
+                                 " (seq counts from 1 again after a camera restart); give the "
+                                 "seq of a frame shown (X-Frame-Seq)",
+                             field})
+              .dump());
+    default:
+      return error_response(
+          req, http::status::service_unavailable, "camera_no_frame",
+          "camera '" + camera + "' has no frame yet (see its status in GET /api/v1/cameras)");
+  }
+}
+
+void VideoService::kept_frame(const Request& req, const std::shared_ptr<CameraFeed>& feed,
+                              Respond respond) {
+  // ?seq=N: that frame; no seq: the newest kept one.
+  std::uint64_t seq = 0;
+  const std::string t(req.target());
+  if (const auto q = t.find('?'); q != std::string::npos) {
+    const std::string query = "&" + t.substr(q + 1);
+    if (const auto at = query.find("&seq="); at != std::string::npos) {
+      const std::string v = query.substr(at + 5, query.find('&', at + 1) - at - 5);
+      const bool digits =
+          !v.empty() && v.size() <= 18 && v.find_first_not_of("0123456789") == std::string::npos;
+      if (!digits || (seq = std::stoull(v)) == 0) {
+        respond(json_response(
+            req, http::status::bad_request,
+            proto::rest_error({"bad_value",
+                               "seq must be a frame's seq, a whole number from 1 (the X-Frame-Seq "
+                               "of a frame shown); leave it out for the newest kept frame",
+                               "seq"})
+                .dump()));
+        return;
+      }
+    }
+  }
+  const auto* frames =
+      cameras_.branch<vehicle::media::FrameBranch>(feed->id(), vehicle::media::CameraSet::kFrames);
+  vehicle::media::capture::FrameRing::Frame kept;
+  if (auto refused = find_kept(req, feed->id(), frames, seq, "seq", kept)) {
+    respond(std::move(*refused));
+    return;
+  }
+  // Encoding (a few ms) on the measuring thread, the answer back on the io_context.
+  net::post(measuring_, [this, alive = std::weak_ptr<bool>(alive_), req, kept,
+                         respond = std::move(respond)]() mutable {
+    cv::Mat bgr;
+    cv::cvtColor(kept.i420, bgr, cv::COLOR_YUV2BGR_I420);
+    std::vector<std::uint8_t> jpeg;
+    Response res;
+    if (!cv::imencode(".jpg", bgr, jpeg, {cv::IMWRITE_JPEG_QUALITY, 92})) {
+      res = error_response(req, http::status::internal_server_error, "encode_failed",
+                           "the kept frame could not be encoded as JPEG");
+    } else {
+      res = Response{http::status::ok, req.version()};
+      res.set(http::field::server, "scorpiond");
+      res.set(http::field::content_type, "image/jpeg");
+      res.set(http::field::cache_control, "no-store");
+      res.set("X-Frame-Seq", std::to_string(kept.info.seq));
+      res.set("X-Capture-Time-Us", std::to_string(kept.info.t_capture_utc_us));
+      res.set("X-Rtp-Ts", std::to_string(kept.info.rtp_ts()));
+      res.keep_alive(req.keep_alive());
+      res.body().assign(jpeg.begin(), jpeg.end());
+      res.prepare_payload();
+    }
+    net::post(ioc_, [alive, res = std::move(res), respond = std::move(respond)]() mutable {
+      if (!alive.expired()) respond(std::move(res));
+    });
+  });
 }
 
 void VideoService::snapshot(const Request& req, const std::shared_ptr<CameraFeed>& feed,
@@ -355,8 +468,14 @@ void VideoService::measure(const Request& req, Respond respond) {
   }
   const auto* frames =
       cameras_.branch<vehicle::media::FrameBranch>(r->camera, vehicle::media::CameraSet::kFrames);
-  vehicle::media::capture::LatestFrame::Frame frame;
-  if (frames == nullptr || !frames->latest().read(frame)) {
+  vehicle::media::capture::LatestFrame::Frame latest;
+  vehicle::media::capture::FrameRing::Frame kept;  // the frame named by frame_seq
+  if (r->frame_seq) {
+    if (auto refused = find_kept(req, r->camera, frames, *r->frame_seq, "frame_seq", kept)) {
+      respond(std::move(*refused));
+      return;
+    }
+  } else if (frames == nullptr || !frames->latest().read(latest)) {
     respond(error_response(
         req, http::status::service_unavailable, "camera_no_frame",
         "camera '" + r->camera + "' has no frame yet (see its status in GET /api/v1/cameras)"));
@@ -365,11 +484,12 @@ void VideoService::measure(const Request& req, Respond respond) {
   const auto published = calibration_.published(feed->config());
   // The measurement (colour conversion, refinement: a few ms) on the measuring thread; the
   // answer back on the io_context, unless the service stopped meanwhile.
-  net::post(measuring_, [this, alive = std::weak_ptr<bool>(alive_), req, r = *r, frame, published,
-                         respond = std::move(respond)]() mutable {
+  net::post(measuring_, [this, alive = std::weak_ptr<bool>(alive_), req, r = *r, latest, kept,
+                         published, respond = std::move(respond)]() mutable {
     Response res;
-    cv::Mat i420, bgr;
-    if (!vehicle::media::capture::SampleImage::to_i420(frame.sample.get(), i420)) {
+    cv::Mat i420 = kept.i420, bgr;
+    const auto& info = r.frame_seq ? kept.info : latest.info;
+    if (!r.frame_seq && !vehicle::media::capture::SampleImage::to_i420(latest.sample.get(), i420)) {
       res = error_response(req, http::status::service_unavailable, "camera_no_frame",
                            "camera '" + r.camera + "': its newest frame could not be read");
     } else {
@@ -381,8 +501,9 @@ void VideoService::measure(const Request& req, Respond respond) {
         body["camera"] = r.camera;
         body["width"] = bgr.cols;
         body["height"] = bgr.rows;
-        body["frame_seq"] = frame.info.seq;
-        body["t_capture_utc_us"] = frame.info.t_capture_utc_us;
+        body["frame_seq"] = info.seq;
+        body["t_capture_utc_us"] = info.t_capture_utc_us;
+        body["frame"] = r.frame_seq ? "requested" : "newest";
         body["intrinsics_source"] = published.source;
         body["refine"] = r.refine;
         res = json_response(req, http::status::ok, body.dump());

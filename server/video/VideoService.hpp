@@ -3,6 +3,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -55,8 +56,9 @@ class VideoService {
   // GET /api/v1/cameras, /api/v1/cameras/<id>, /api/v1/cameras/<id>/stats.
   void handle_rest(const Request& req, const std::string& path, Respond respond);
 
-  // POST /api/v1/measure: the caliper (vehicle/measure) on the camera's newest raw frame with
-  // the camera's published model; the refinement runs on the measuring thread, the answer
+  // POST /api/v1/measure: the caliper (vehicle/measure) on the camera's newest raw frame, or
+  // the kept frame frame_seq names (410/404 naming frame_seq when it is not kept), with the
+  // camera's published model; the refinement runs on the measuring thread, the answer
   // comes back on the io_context. 400 names the bad field, 404 an unknown camera, 503 a camera
   // without frames.
   void measure(const Request& req, Respond respond);
@@ -73,6 +75,15 @@ class VideoService {
   bool attach_mjpeg(const std::shared_ptr<CameraFeed>& feed, std::string& error);
   void snapshot(const Request& req, const std::shared_ptr<CameraFeed>& feed, bool overlay,
                 Respond respond);
+  // GET /video/<id>/frame.jpg[?seq=N]: a frame the ring still keeps (the newest without seq) as
+  // JPEG, so the console shows exactly the frame it measures on.
+  void kept_frame(const Request& req, const std::shared_ptr<CameraFeed>& feed, Respond respond);
+  // The kept frame seq of the camera (its newest for seq 0) into out, or the answer that says
+  // why not, naming field: 410 frame_gone, 404 frame_not_found, 503 camera_no_frame.
+  static std::optional<Response> find_kept(const Request& req, const std::string& camera,
+                                           const vehicle::media::FrameBranch* frames,
+                                           std::uint64_t seq, const std::string& field,
+                                           vehicle::media::capture::FrameRing::Frame& out);
   // Five times a second: does any camera that still sends frames show a frozen picture?
   void watch_pictures();
 

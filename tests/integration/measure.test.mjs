@@ -5,8 +5,9 @@
 // the vehicle down and towards the plate first, as one would before measuring (from where it
 // floats after start-up the plate is 4.5 m away, its features a few pixels apart). The truth
 // detection carries the plate's corners as drawn (keypoints); a person clicks a few pixels off
-// them, and the server refines every click on the newest raw frame. Then the bad requests,
-// each naming its field.
+// them, and the server refines every click on the very frame the truth came from (frame_seq:
+// the server keeps the last seconds of raw frames), as the console does on a frozen picture;
+// the same frame is fetched as JPEG. Then the bad requests, each naming its field.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import {
@@ -122,7 +123,7 @@ test('the T measured on the live front camera against its plate', async () => {
     const c = clicks(plate.keypoints);
     const measure = async (ref, target) => {
       const r = await rest(srv.url, 'POST', '/measure', {
-        body: { camera: 'front', ref: { points: ref, length_m: kPlateM }, targets: [target] },
+        body: { camera: 'front', ref: { points: ref, length_m: kPlateM }, targets: [target], frame_seq: m.seq },
       });
       assert.equal(r.status, 200, JSON.stringify(r.json));
       assert.ok(validate(r.json), JSON.stringify(validate.errors));
@@ -130,9 +131,21 @@ test('the T measured on the live front camera against its plate', async () => {
     };
     const bar = await measure(c.far, c.bar);
     const stem = await measure(c.near, c.stem);
-    // The vehicle drifts a little: the frames measured must be the detection's or just after.
-    if (bar.frame_seq - m.seq <= 2 && stem.frame_seq - m.seq <= 2) result = { bar, stem };
-    else tried.push(`seq ${m.seq}: measured on frames ${bar.frame_seq}, ${stem.frame_seq}`);
+    // The frame measured is the detection's own, whenever the vehicle has moved since.
+    for (const j of [bar, stem]) {
+      assert.equal(j.frame_seq, m.seq, JSON.stringify(j));
+      assert.equal(j.frame, 'requested');
+      assert.equal(j.t_capture_utc_us, m.t_capture_us, JSON.stringify(j));
+    }
+    // The console shows that frame: the same seq as JPEG at the stream's size.
+    const jpeg = await fetch(`${srv.url}/video/front/frame.jpg?seq=${m.seq}`);
+    assert.equal(jpeg.status, 200);
+    assert.equal(jpeg.headers.get('content-type'), 'image/jpeg');
+    assert.equal(jpeg.headers.get('x-frame-seq'), String(m.seq));
+    assert.equal(jpeg.headers.get('x-capture-time-us'), String(m.t_capture_us));
+    const bytes = new Uint8Array(await jpeg.arrayBuffer());
+    assert.deepEqual([...bytes.slice(0, 2)], [0xff, 0xd8]);
+    result = { bar, stem, seq: m.seq };
   }
   push.stop();
   await client.close();
@@ -144,19 +157,19 @@ test('the T measured on the live front camera against its plate', async () => {
       JSON.stringify(json);
     assert.ok(t.sigma_m > 0, detail);
     assert.ok(json.plane_distance_m > 0.5 && json.plane_distance_m < 10, detail);
-    return { err: Math.abs(t.length_m - truthM) / truthM, sigma: t.sigma_m / truthM, detail };
+    return { err: (t.length_m - truthM) / truthM, sigma: t.sigma_m / truthM, detail };
   };
-  // The paper's caliper promises 5 %: the bar (60 px and more) gets there, within its sigma.
-  // The stem's foot comes out 3-6 % short, more than its stated sigma (about 2 %): the refined
-  // corners of the red stem sit about half a pixel inside the drawn ones, a cause not yet found
-  // (docs/measurement.md). It is held at 8 % until it is.
+  // The paper's caliper promises 5 %. On the frame the truth came from (runs on 2026-12-22):
+  // the bar off by 2.2-3.8 % (3.0-3.8 % on the newest frame: its error is not the vehicle's
+  // motion), the stem's foot 2.1-3.5 % short (5.1-5.6 % on the newest frame). Both within 3
+  // stated sigma (1.9 %); the rest is the refined corners of the red T sitting 0.3-0.5 px off
+  // the drawn ones (docs/measurement.md).
   const bar = check(result.bar, kBarM, 'bar');
-  assert.ok(Math.abs(bar.err) <= 3 * bar.sigma, bar.detail);
-  assert.ok(bar.err <= 0.05 && bar.sigma <= 0.05, bar.detail);
   const stem = check(result.stem, kStemM, 'stem');
-  assert.ok(stem.err <= 0.08 && stem.sigma <= 0.05, stem.detail);
   for (const [name, r] of [['bar', bar], ['stem', stem]]) {
-    console.log(`${name}: error ${(100 * r.err).toFixed(2)} %, sigma ${(100 * r.sigma).toFixed(2)} %`);
+    console.log(`${name}: error ${(100 * r.err).toFixed(2)} %, sigma ${(100 * r.sigma).toFixed(2)} % (frame ${result.seq})`);
+    assert.ok(Math.abs(r.err) <= 0.05 && r.sigma <= 0.05, r.detail);
+    assert.ok(Math.abs(r.err) <= 3 * r.sigma, r.detail);
   }
 });
 
@@ -173,6 +186,8 @@ test('bad requests name their field; an unknown camera is 404', async () => {
     [{ ...ok, targets: [ok.targets[0], [[100, 150], [9000, 150]]] }, 400, 'targets[1]'],
     [{ ...ok, ref: { points: [[100, 100], [101, 100]], length_m: 0.3 } }, 400, 'ref.points'],
     [{ ...ok, refine: 'yes' }, 400, 'refine'],
+    [{ ...ok, frame_seq: 0 }, 400, 'frame_seq'],
+    [{ ...ok, frame_seq: 'latest' }, 400, 'frame_seq'],
     [{ ...ok, camera: 'nope' }, 404, 'camera'],
   ];
   for (const [body, status, field] of cases) {
@@ -181,6 +196,35 @@ test('bad requests name their field; an unknown camera is 404', async () => {
     assert.equal(r.json.error.field, field, JSON.stringify(r.json));
     assert.ok(r.json.error.message.length > 10, r.json.error.message);
   }
+  // A frame the server no longer keeps (seq 1, minutes ago) is 410 naming frame_seq; one never
+  // captured 404; the kept frames as JPEG answer the same way, naming seq.
+  for (const [seq, status, code] of [[1, 410, 'frame_gone'], [1e12, 404, 'frame_not_found']]) {
+    const r = await rest(srv.url, 'POST', '/measure', { body: { ...ok, frame_seq: seq } });
+    assert.equal(r.status, status, JSON.stringify(r.json));
+    assert.equal(r.json.error.code, code);
+    assert.equal(r.json.error.field, 'frame_seq');
+    assert.match(r.json.error.message, /frame_seq \d+ of camera 'front'/);
+    const j = await fetch(`${srv.url}/video/front/frame.jpg?seq=${seq}`);
+    assert.equal(j.status, status);
+    const body = await j.json();
+    assert.equal(body.error.code, code);
+    assert.equal(body.error.field, 'seq');
+  }
+  for (const [q, status] of [['?seq=abc', 400], ['?seq=0', 400], ['?seq=-3', 400]]) {
+    const j = await fetch(`${srv.url}/video/front/frame.jpg${q}`);
+    assert.equal(j.status, status, q);
+    assert.equal((await j.json()).error.field, 'seq');
+  }
+  assert.equal((await fetch(`${srv.url}/video/nope/frame.jpg`)).status, 404);
+  // Without seq: the newest kept frame, whose seq a measurement then names.
+  const newest = await fetch(`${srv.url}/video/front/frame.jpg`);
+  assert.equal(newest.status, 200);
+  const seq = Number(newest.headers.get('x-frame-seq'));
+  assert.ok(seq > 1);
+  await newest.arrayBuffer();
+  const onIt = await rest(srv.url, 'POST', '/measure', { body: { ...ok, refine: false, frame_seq: seq } });
+  assert.equal(onIt.status, 200, JSON.stringify(onIt.json));
+  assert.equal(onIt.json.frame_seq, seq);
   const notJson = await rest(srv.url, 'POST', '/measure', { raw: '{"camera":' });
   assert.equal(notJson.status, 400);
   assert.equal(notJson.json.error.code, 'bad_json');

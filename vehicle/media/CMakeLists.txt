@@ -24,6 +24,7 @@ add_library(scorpion_media STATIC
   capture/FrameIndex.cpp
   capture/FrameSignature.cpp
   capture/FrameWatchdog.cpp
+  capture/FrameRing.cpp
   capture/FreezeDetector.cpp
   capture/I420Painter.cpp
   capture/LatestFrame.cpp

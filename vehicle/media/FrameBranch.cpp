@@ -31,13 +31,13 @@ GstFlowReturn FrameBranch::on_sample(GstElement* sink, gpointer user) {
   if (buf != nullptr) {
     if (auto f = self->camera_.frame_for_pts(GST_BUFFER_PTS(buf))) fi = *f;
   }
+  // One copy of the pixels, shared by the ring and the consumer (the sample goes back at once).
+  cv::Mat i420;
+  if (capture::SampleImage::to_i420(s, i420) && fi.seq > 0) self->ring_.push(i420, fi);
   {
     // Called under the lock so that removing the consumer waits for this call to end.
     const std::lock_guard lock(self->mu_);
-    cv::Mat i420;
-    if (self->consumer_ && capture::SampleImage::to_i420(s, i420)) {
-      self->consumer_(fi, i420, self->camera_.intrinsics());
-    }
+    if (self->consumer_ && !i420.empty()) self->consumer_(fi, i420, self->camera_.intrinsics());
   }
   self->latest_.publish(s, fi);  // takes the sample's reference
   return GST_FLOW_OK;

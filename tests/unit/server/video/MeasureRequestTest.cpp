@@ -24,7 +24,11 @@ TEST(MeasureRequest, ReadsEveryField) {
   ASSERT_EQ(r->targets.size(), 2U);
   EXPECT_DOUBLE_EQ(r->targets[1].second.y(), 8);
   EXPECT_FALSE(r->refine);
+  EXPECT_FALSE(r->frame_seq);  // the newest frame unless one is named
   EXPECT_TRUE(MeasureRequest::parse(body(kRef, kTargets), e)->refine);  // refines by default
+  const auto frozen = MeasureRequest::parse(body(kRef, kTargets, R"(,"frame_seq":4711)"), e);
+  ASSERT_TRUE(frozen) << e.message;
+  EXPECT_EQ(frozen->frame_seq, 4711U);
 }
 
 struct Bad {
@@ -49,6 +53,9 @@ TEST(MeasureRequest, NamesTheBadField) {
       {body(kRef, R"([[[1,2],[3,4]],[[1,2]]])"), "targets[1]", "bad_type"},
       {body(kRef, R"([[[1,2],[3,"x"]]])"), "targets[0][1]", "bad_type"},
       {body(kRef, kTargets, R"(,"refine":1)"), "refine", "bad_type"},
+      {body(kRef, kTargets, R"(,"frame_seq":0)"), "frame_seq", "out_of_range"},
+      {body(kRef, kTargets, R"(,"frame_seq":2.5)"), "frame_seq", "bad_type"},
+      {body(kRef, kTargets, R"(,"frame_seq":"12")"), "frame_seq", "bad_type"},
   };
   for (const auto& c : cases) {
     proto::FieldError e;
