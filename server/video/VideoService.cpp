@@ -284,7 +284,7 @@ void VideoService::handle_http(const Request& req, Respond respond) {
 }
 
 std::optional<Response> VideoService::find_kept(const Request& req, const std::string& camera,
-                                                const vehicle::media::FrameBranch* frames,
+                                                vehicle::media::FrameBranch* frames,
                                                 std::uint64_t seq, const std::string& field,
                                                 vehicle::media::capture::FrameRing::Frame& out) {
   using Lookup = vehicle::media::capture::FrameRing::Lookup;
@@ -295,6 +295,7 @@ std::optional<Response> VideoService::find_kept(const Request& req, const std::s
   const auto span =
       frames == nullptr ? vehicle::media::capture::FrameRing::Span{} : frames->ring().span();
   const auto seconds = frames == nullptr ? 0.0 : frames->ring().limits().max_age_ns / 1e9;
+  const auto pinned = frames == nullptr ? 0 : frames->ring().limits().max_pinned;
   char kept_s[16];
   std::snprintf(kept_s, sizeof kept_s, "%.0f", seconds);
   const std::string which = field + " " + std::to_string(seq) + " of camera '" + camera + "'";
@@ -308,7 +309,10 @@ std::optional<Response> VideoService::find_kept(const Request& req, const std::s
                                                   " is no longer kept: the server keeps the "
                                                   "last " +
                                                   kept_s + " s of frames (" + now_kept +
-                                                  "); freeze the picture again and measure on it",
+                                                  ") and the " + std::to_string(pinned) +
+                                                  " frames last frozen (GET /video/" + camera +
+                                                  "/frame.jpg?seq=N); freeze the picture again "
+                                                  "and measure on it",
                                               field})
                                .dump());
     case Lookup::kNotYet:
@@ -351,13 +355,15 @@ void VideoService::kept_frame(const Request& req, const std::shared_ptr<CameraFe
       }
     }
   }
-  const auto* frames =
+  auto* frames =
       cameras_.branch<vehicle::media::FrameBranch>(feed->id(), vehicle::media::CameraSet::kFrames);
   vehicle::media::capture::FrameRing::Frame kept;
   if (auto refused = find_kept(req, feed->id(), frames, seq, "seq", kept)) {
     respond(std::move(*refused));
     return;
   }
+  // Shown to be measured on: kept while the operator clicks, beyond the ring's seconds.
+  frames->ring().pin(kept.info.seq);
   // Encoding (a few ms) on the measuring thread, the answer back on the io_context.
   net::post(measuring_, [this, alive = std::weak_ptr<bool>(alive_), req, kept,
                          respond = std::move(respond)]() mutable {
@@ -466,7 +472,7 @@ void VideoService::measure(const Request& req, Respond respond) {
                               .dump()));
     return;
   }
-  const auto* frames =
+  auto* frames =
       cameras_.branch<vehicle::media::FrameBranch>(r->camera, vehicle::media::CameraSet::kFrames);
   vehicle::media::capture::LatestFrame::Frame latest;
   vehicle::media::capture::FrameRing::Frame kept;  // the frame named by frame_seq

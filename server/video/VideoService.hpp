@@ -76,13 +76,14 @@ class VideoService {
   void snapshot(const Request& req, const std::shared_ptr<CameraFeed>& feed, bool overlay,
                 Respond respond);
   // GET /video/<id>/frame.jpg[?seq=N]: a frame the ring still keeps (the newest without seq) as
-  // JPEG, so the console shows exactly the frame it measures on.
+  // JPEG, so the console shows exactly the frame it measures on; the frame is pinned (kept
+  // beyond the ring while among the last frozen ones) for the clicks that follow.
   void kept_frame(const Request& req, const std::shared_ptr<CameraFeed>& feed, Respond respond);
   // The kept frame seq of the camera (its newest for seq 0) into out, or the answer that says
   // why not, naming field: 410 frame_gone, 404 frame_not_found, 503 camera_no_frame.
   static std::optional<Response> find_kept(const Request& req, const std::string& camera,
-                                           const vehicle::media::FrameBranch* frames,
-                                           std::uint64_t seq, const std::string& field,
+                                           vehicle::media::FrameBranch* frames, std::uint64_t seq,
+                                           const std::string& field,
                                            vehicle::media::capture::FrameRing::Frame& out);
   // Five times a second: does any camera that still sends frames show a frozen picture?
   void watch_pictures();

@@ -29,6 +29,9 @@ set_tests_properties(browser.cockpit_units PROPERTIES LABELS "browser;unit" TIME
 add_test(NAME browser.photosphere_units
          COMMAND ${SCORPION_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/photosphere-units.test.mjs)
 set_tests_properties(browser.photosphere_units PROPERTIES LABELS "browser;unit" TIMEOUT 60)
+add_test(NAME browser.caliper_units
+         COMMAND ${SCORPION_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/caliper-units.test.mjs)
+set_tests_properties(browser.caliper_units PROPERTIES LABELS "browser;unit" TIMEOUT 60)
 add_test(NAME browser.webrtc_units
          COMMAND ${SCORPION_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/webrtc-units.test.mjs)
 set_tests_properties(browser.webrtc_units PROPERTIES LABELS "browser;unit" TIMEOUT 60)
@@ -58,6 +61,9 @@ if(SCORPION_BROWSER_TESTS)
     ENVIRONMENT "SCORPIOND=$<TARGET_FILE:scorpiond>;SCORPION_ARTIFACTS=${CMAKE_BINARY_DIR}/artifacts")
   add_test(NAME browser.photosphere COMMAND ${SCORPION_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/photosphere.test.mjs)
   set_tests_properties(browser.photosphere PROPERTIES LABELS browser TIMEOUT 200 RESOURCE_LOCK chromium
+    ENVIRONMENT "SCORPIOND=$<TARGET_FILE:scorpiond>;SCORPION_ARTIFACTS=${CMAKE_BINARY_DIR}/artifacts")
+  add_test(NAME browser.caliper COMMAND ${SCORPION_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/caliper.test.mjs)
+  set_tests_properties(browser.caliper PROPERTIES LABELS browser TIMEOUT 270 RESOURCE_LOCK chromium
     ENVIRONMENT "SCORPIOND=$<TARGET_FILE:scorpiond>;SCORPION_ARTIFACTS=${CMAKE_BINARY_DIR}/artifacts")
   add_test(NAME browser.login COMMAND ${SCORPION_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/login.test.mjs)
   set_tests_properties(browser.login PROPERTIES LABELS browser TIMEOUT 180 RESOURCE_LOCK chromium

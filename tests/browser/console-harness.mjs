@@ -205,3 +205,13 @@ export async function launchChromium(dir, viewport, extraArgs = []) {
 
 export const textIs = (page, id, want, timeout = 5000) =>
   page.waitForFunction(([i, w]) => document.getElementById(i)?.textContent === w, [id, want], { timeout });
+
+/** Screenshots of page at each size as ARTIFACTS/<name>-<w>x<h>.png; back to 1366x768 after. */
+export async function screenshotsAt(page, name, sizes) {
+  for (const [w, h] of sizes) {
+    await page.setViewportSize({ width: w, height: h });
+    await page.waitForTimeout(400);
+    await page.screenshot({ path: path.join(ARTIFACTS, `${name}-${w}x${h}.png`) });
+  }
+  await page.setViewportSize({ width: 1366, height: 768 });
+}

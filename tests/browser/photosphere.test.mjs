@@ -13,7 +13,7 @@ import path from 'node:path';
 import { test } from 'node:test';
 
 import { startServer, waitFor } from '../integration/lib/scorpiond.mjs';
-import { ARTIFACTS, HOST, launchChromium } from './console-harness.mjs';
+import { ARTIFACTS, HOST, launchChromium, screenshotsAt } from './console-harness.mjs';
 import { layoutProblems } from './layout-check.mjs';
 
 const SIZES = [[1366, 768], [1024, 768], [768, 1024]];
@@ -36,12 +36,7 @@ const canvasPixels = (page) => page.evaluate(() => {
 });
 
 async function shots(page, name) {
-  for (const [w, h] of SIZES) {
-    await page.setViewportSize({ width: w, height: h });
-    await page.waitForTimeout(400);
-    await page.screenshot({ path: path.join(ARTIFACTS, `photosphere-${name}-${w}x${h}.png`) });
-  }
-  await page.setViewportSize({ width: 1366, height: 768 });
+  await screenshotsAt(page, `photosphere-${name}`, SIZES);
 }
 
 test('photosphere: sweep from the console, progress, the viewer renders and follows a drag', { timeout: 170_000 }, async () => {

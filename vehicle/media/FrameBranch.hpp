@@ -39,6 +39,8 @@ class FrameBranch : public CameraBranch {
   // The newest raw frame (vision hooks).
   [[nodiscard]] const capture::LatestFrame& latest() const { return latest_; }
   // The last few seconds of frames by seq (measuring on a frozen picture).
+  // Any thread (the ring locks itself).
+  [[nodiscard]] capture::FrameRing& ring() { return ring_; }
   [[nodiscard]] const capture::FrameRing& ring() const { return ring_; }
 
  private:

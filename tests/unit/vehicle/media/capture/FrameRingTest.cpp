@@ -125,3 +125,33 @@ TEST(FrameRing, AReadersFrameOutlivesItsEviction) {
   ring.clear();
   EXPECT_EQ(ring.span().frames, 0U);
 }
+
+TEST(FrameRing, AFrozenFrameIsPinnedBeyondTheRing) {
+  FrameRing ring(FrameRing::Limits{120, 3'000'000'000, 1U << 30, 2});
+  push_range(ring, 1, 10);
+  EXPECT_FALSE(ring.pin(11));  // not captured yet
+  ASSERT_TRUE(ring.pin(4));
+  ASSERT_TRUE(ring.pin(4));  // again: still one pinned frame
+  EXPECT_EQ(ring.span().pinned, 1U);
+  push_range(ring, 11, 300);  // 20 s on: 4 has long left the ring
+  FrameRing::Frame f;
+  ASSERT_EQ(ring.find(4, f), Lookup::kFound);
+  EXPECT_EQ(f.i420.at<std::uint8_t>(0, 0), 4);
+  EXPECT_EQ(ring.find(5, f), Lookup::kGone);
+  EXPECT_FALSE(ring.pin(5));  // gone: cannot be pinned any more
+  // Two pinned at most: the least recently used goes.
+  ASSERT_TRUE(ring.pin(290));
+  ASSERT_EQ(ring.find(4, f), Lookup::kFound);  // 4 used: 290 is now the older
+  ASSERT_TRUE(ring.pin(295));
+  EXPECT_EQ(ring.span().pinned, 2U);
+  push_range(ring, 301, 400);
+  EXPECT_EQ(ring.find(4, f), Lookup::kFound);
+  EXPECT_EQ(ring.find(295, f), Lookup::kFound);
+  EXPECT_EQ(ring.find(290, f), Lookup::kGone);
+  // A camera restart forgets them: seq 4 will name a new picture.
+  FrameInfo again = info(1);
+  again.t_capture_mono_ns = info(400).t_capture_mono_ns + 1;
+  ring.push(frame_pixels(77), again);
+  EXPECT_EQ(ring.span().pinned, 0U);
+  EXPECT_EQ(ring.find(4, f), Lookup::kNotYet);
+}
