@@ -2,6 +2,7 @@
 // the input notice and the H shortcut. Other modules add their own panel with
 // layout.panels.add({id, title, element}) and their tool with layout.tools.register(tool, {onClick}).
 
+import { CaliperTool } from './caliper-tool.js';
 import { typingInto } from './keyboard.js';
 import { PanelState, PanelSystem } from './panels.js';
 import { PictureInPicture } from './pip.js';
@@ -69,6 +70,12 @@ export class CockpitLayout {
     });
     const snapshot = new SnapshotTool(videoPanel.main, say);
     this.tools.register('snapshot', { onClick: () => snapshot.take(), title: 'save the main view as a PNG' });
+    // The caliper: freezes the main view and measures on that frame (pilot and observer).
+    this.caliper = new CaliperTool(this.doc, videoPanel.main, { say });
+    this.caliper.attach(this.tools.register('measure', {
+      onClick: () => this.caliper.toggle(),
+      title: 'freeze the picture and measure lengths on it (Esc: back to live)',
+    }));
   }
 
   /** Says over the video why input stopped; null hides it. */

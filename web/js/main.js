@@ -58,7 +58,7 @@ function saveName(name) {
 
 function renderKeyHelp(el) {
   const rows = [...KEY_BINDINGS, ...KEY_BUTTONS].map((b) => `<kbd>${b.key}</kbd> ${b.help}`);
-  rows.push('<kbd>Shift</kbd> half stick', '<kbd>Esc</kbd> disarm', '<kbd>H</kbd> video and HUD only');
+  rows.push('<kbd>Shift</kbd> half stick', '<kbd>Esc</kbd> disarm (while measuring: back to live first)', '<kbd>H</kbd> video and HUD only');
   el.innerHTML = rows.map((r) => `<span>${r}</span>`).join('');
 }
 
