@@ -102,8 +102,8 @@ test('cockpit: layout at four sizes, HUD, panels, H, mapping editor, observer', 
     await pilot.click('#video-tools button[data-tool="snapshot"]');
     const file = await download;
     assert.match(file.suggestedFilename(), /^scorpion-front-\d+-.*\.png$/);
-    assert.equal(await pilot.getAttribute('#video-tools button[data-tool="measure"]', 'disabled'), '',
-      'a tool no module provides stays disabled');
+    assert.equal(await pilot.getAttribute('#video-tools button[data-tool="measure"]', 'disabled'), null,
+      'the caliper provides the measure tool (browser.caliper drives it)');
 
     // Panels: closed from their title bar, remembered over a reload, opened from the menu.
     await pilot.click('#panel-thrusters .panel-close');
