@@ -53,6 +53,10 @@ CameraMount CameraMount::wide() {
   return {"wide", Eigen::Vector3d(0.28, 0.0, 0.10), 45 * kDeg};
 }
 
+CameraMount CameraMount::down() {
+  return {"down", Eigen::Vector3d(0.0, 0.0, 0.12), 90 * kDeg};
+}
+
 image::CameraIntrinsics front_camera_intrinsics(int width, int height) {
   return image::CameraIntrinsics::from_fov(width, height, 66,
                                            image::LensPresets::pi_camera3_flat_port());
@@ -61,6 +65,11 @@ image::CameraIntrinsics front_camera_intrinsics(int width, int height) {
 image::CameraIntrinsics wide_camera_intrinsics(int width, int height) {
   return image::CameraIntrinsics::from_fov(width, height, 102,
                                            image::LensPresets::pi_camera3_wide_flat_port());
+}
+
+image::CameraIntrinsics down_camera_intrinsics(int width, int height) {
+  return image::CameraIntrinsics::from_fov(width, height, 66,
+                                           image::LensPresets::pi_camera3_flat_port());
 }
 
 }  // namespace scorpion::vehicle::sim::render

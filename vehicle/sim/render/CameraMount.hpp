@@ -46,11 +46,16 @@ struct CameraMount {
   // ahead and 0.10 m below the centre of origin, tilted 45 deg down to look over the manipulators'
   // workspace: from 2.4 m up it sees the bottom from 0.8 m ahead (under the grippers) outwards.
   static CameraMount wide();
+  // The down-looking camera (a Pi Camera 3, 66 deg across) under the hull for visual station
+  // keeping: 0.12 m below the centre of origin, on the axis, optical axis straight down, the top
+  // of the image towards the bow. From 2 m up it sees 2.6 m by 1.5 m of seabed.
+  static CameraMount down();
 };
 
 // The true intrinsics of the two cameras at a resolution: square pixels, the horizontal field
 // of view through the lens fixed (66 and 102 deg), the lenses of image::LensPresets.
 image::CameraIntrinsics front_camera_intrinsics(int width = 640, int height = 360);
 image::CameraIntrinsics wide_camera_intrinsics(int width = 640, int height = 360);
+image::CameraIntrinsics down_camera_intrinsics(int width = 160, int height = 90);
 
 }  // namespace scorpion::vehicle::sim::render

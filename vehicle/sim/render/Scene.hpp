@@ -118,6 +118,10 @@ using SceneObject = std::variant<Marker, CrackedPanel, Pipe, Bottle, Jellyfish, 
 struct Scene {
   double seabed_depth_m = 5.0;
   std::uint64_t seabed_seed = 1;  // same seed -> same seabed texture
+  // A featureless seabed (fine silt of one albedo, no ripples, stones or shells): what a
+  // down-looking camera cannot hold a station over.
+  bool bare_seabed = false;
+  Albedo bare_albedo{0.30, 0.36, 0.38};
   WaterParams water;
   std::vector<SceneObject> objects;
 

@@ -97,6 +97,12 @@ std::unique_ptr<SyntheticCamera> SyntheticCamera::wide(std::shared_ptr<const Pre
                                            CameraMount::wide());
 }
 
+std::unique_ptr<SyntheticCamera> SyntheticCamera::down(std::shared_ptr<const PreparedScene> scene,
+                                                       int width, int height) {
+  return std::make_unique<SyntheticCamera>(std::move(scene), down_camera_intrinsics(width, height),
+                                           CameraMount::down());
+}
+
 void SyntheticCamera::render(const sim::TruthPose& vehicle, double t_s, cv::Mat& bgr,
                              std::vector<camera::GroundTruthObject>& objects) {
   objects.clear();
@@ -193,7 +199,11 @@ void SyntheticCamera::render_seabed_and_water() {
           // Seabed distance between neighbouring pixels: range over fx, stretched by the slant.
           const double footprint = t * nrm * nrm * inv_dz * inv_fx *
                                    static_cast<double>(pixel_scale_[static_cast<std::size_t>(i)]);
-          tex.sample(c.x() + t * d.x(), c.y() + t * d.y(), footprint, albedo);
+          if (scene.bare_seabed) {
+            for (int ch = 0; ch < 3; ++ch) albedo[ch] = scene.bare_albedo[ch];
+          } else {
+            tex.sample(c.x() + t * d.x(), c.y() + t * d.y(), footprint, albedo);
+          }
           const int r = ranges.index(range);
           const float* tr = ranges.transmission(r);
           const float* bs = ranges.backscatter(r);

@@ -22,11 +22,14 @@ class SyntheticCamera final : public camera::SyntheticView {
   SyntheticCamera(std::shared_ptr<const PreparedScene> scene, const image::CameraIntrinsics& k,
                   CameraMount mount);
 
-  // The two cameras of the vehicle (see CameraMount::front / wide for where and why).
+  // The cameras of the vehicle (see CameraMount::front / wide for where and why).
   static std::unique_ptr<SyntheticCamera> front(std::shared_ptr<const PreparedScene> scene,
                                                 int width = 640, int height = 360);
   static std::unique_ptr<SyntheticCamera> wide(std::shared_ptr<const PreparedScene> scene,
                                                int width = 640, int height = 360);
+  // The down-looking camera of visual station keeping (CameraMount::down).
+  static std::unique_ptr<SyntheticCamera> down(std::shared_ptr<const PreparedScene> scene,
+                                               int width = 160, int height = 90);
 
   [[nodiscard]] const image::CameraIntrinsics& intrinsics() const override { return k_; }
   [[nodiscard]] const CameraMount& mount() const { return mount_; }

@@ -1,1 +1,2 @@
-scorpion_add_unit_test(nav NavEstimatorTest.cpp)
+scorpion_add_unit_test(nav NavEstimatorTest.cpp VisualOdometryTest.cpp)
+target_link_libraries(unit_nav PRIVATE scorpion_visual_nav scorpion_sim_render)
