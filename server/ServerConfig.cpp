@@ -328,8 +328,9 @@ const std::vector<Key>& keys() {
           [](auto& c) -> auto& { return c.sim.hydro_preset; }),
       bound(
           "sim", "sensor_profile", enum_type(vehicle::sim::sensor_profile_names()), 0, 0,
-          "simulated position sensors: dvl (dead reckoning), usbl (USBL + DVL), none (no "
-          "position: station keeping is refused)",
+          "simulated position sensors: dvl (dead reckoning), usbl (USBL + DVL), visual (the down "
+          "camera's visual odometry; scripted scenarios attach the camera, scorpiond does not yet, "
+          "so it reports no position), none (no position: station keeping is refused)",
           [](auto& c) -> auto& { return c.sim.sensor_profile; }),
       bound(
           "sim", "usbl_bias_ned", "vec3", -10, 10,

@@ -70,13 +70,14 @@ SimBackend::SimBackend(const sim::SimConfig& config, const core::Clock& clock,
 }
 
 BackendCapabilities SimBackend::capabilities() const {
-  return {.per_thruster_outputs = true,
-          .has_position = sensors_.config().dvl || sensors_.config().usbl,
-          .thruster_count = thruster_count_,
-          // No arm, lights or servos are simulated yet: none, and the state says 0 of each.
-          .manipulator_count = 0,
-          .light_count = 0,
-          .servo_count = 0};
+  return {
+      .per_thruster_outputs = true,
+      .has_position = sensors_.config().dvl || sensors_.config().usbl || sensors_.config().visual,
+      .thruster_count = thruster_count_,
+      // No arm, lights or servos are simulated yet: none, and the state says 0 of each.
+      .manipulator_count = 0,
+      .light_count = 0,
+      .servo_count = 0};
 }
 
 std::error_code SimBackend::configure() {
@@ -167,6 +168,9 @@ core::VehicleState SimBackend::read(std::int64_t now_mono_ns) {
   s.t_mono_ns = now_mono_ns;
   s.t_utc_us = clock_.now_utc_us() - (clock_.now_mono_ns() - now_mono_ns) / 1000;
   sensors_.sample(now_mono_ns, physics_.state(), s);
+  if (seabed_camera_ && sensors_.config().visual) {
+    seabed_camera_->sample(now_mono_ns, physics_.state(), s);
+  }
   effects_.apply(faults_, now_mono_ns, s);
   s.bus_voltage_v = thrusters_.bus_voltage_v();
   s.bus_current_a = thrusters_.bus_current_a();

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <system_error>
 
@@ -12,6 +13,7 @@
 #include "vehicle/core/LatestValue.hpp"
 #include "vehicle/sim/CurrentModel.hpp"
 #include "vehicle/sim/RigidBodySim.hpp"
+#include "vehicle/sim/SeabedCameraSensor.hpp"
 #include "vehicle/sim/SensorModel.hpp"
 #include "vehicle/sim/SimConfig.hpp"
 #include "vehicle/sim/ThrusterModel.hpp"
@@ -83,6 +85,12 @@ class SimBackend final : public VehicleBackend {
   void set_usbl_working(bool working) { sensors_.set_usbl_working(working); }
   void set_usbl_bias_ned(const Eigen::Vector3d& bias) { sensors_.set_usbl_bias_ned(bias); }
   [[nodiscard]] const sim::SensorModel& sensors() const { return sensors_; }
+  // The down-looking camera of the visual profile (sim::camera::SeabedOdometer): sampled on
+  // every read after the other sensors. Without one, the visual profile reports no position.
+  void set_seabed_camera(std::unique_ptr<sim::SeabedCameraSensor> camera) {
+    seabed_camera_ = std::move(camera);
+  }
+  [[nodiscard]] sim::SeabedCameraSensor* seabed_camera() const { return seabed_camera_.get(); }
   // The true pose after each read(), readable from any thread (the synthetic cameras).
   [[nodiscard]] const core::LatestValue<sim::TruthPose>& truth_pose() const { return pose_; }
 
@@ -110,6 +118,7 @@ class SimBackend final : public VehicleBackend {
   allocation::ThrustVector command_;
   core::LatestValue<sim::TruthPose> pose_;
   sim::faults::FaultSet faults_;
+  std::unique_ptr<sim::SeabedCameraSensor> seabed_camera_;
   sim::faults::FaultEffects effects_;
   // The thrusters the failure and reduced-thrust faults last touched (-1: none).
   int failed_by_fault_ = -1;

@@ -149,8 +149,11 @@ void ControlLoop::set_mode(ControlMode m, std::uint64_t id) {
   using K = ControlEvent::Kind;
   if (m == ControlMode::kStationKeep && m != mode_ && !nav_.estimate().position_valid) {
     emit(K::kCommandResult, id, false, safety::AlertSeverity::kWarning, "no_position",
-         "station keeping refused: no valid position estimate (no DVL/USBL fitted, or it "
-         "stopped reporting); use depth_hold, or check the position sensors");
+         have_state_ && last_state_.visual_low_texture
+             ? "station keeping refused: the seabed under the vehicle shows too little texture "
+               "for visual station keeping; use depth_hold, or move over a textured bottom"
+             : "station keeping refused: no valid position estimate (no DVL/USBL/camera fitted, "
+               "or it stopped reporting); use depth_hold, or check the position sensors");
     return;
   }
   if (m != mode_) {
@@ -466,9 +469,15 @@ void ControlLoop::check_position_source() {
   mode_ = ControlMode::kDepthHold;
   modes_.capture(last_state_, nav_.estimate(), mode_);
   mode_switched_ = true;  // blended like any other switch
-  emit(K::kAlert, 0, true, safety::AlertSeverity::kWarning, "position_lost",
-       "station keeping lost its position source (DVL/USBL silent): now in depth hold; the "
-       "vehicle drifts with the current, take over or check the position sensors");
+  if (last_state_.visual_low_texture) {
+    emit(K::kAlert, 0, true, safety::AlertSeverity::kWarning, "position_lost",
+         "the seabed under the vehicle shows too little texture for visual station keeping: now "
+         "in depth hold, drifting with the current; take over or move over a textured bottom");
+  } else {
+    emit(K::kAlert, 0, true, safety::AlertSeverity::kWarning, "position_lost",
+         "station keeping lost its position source (DVL/USBL/camera silent): now in depth hold; "
+         "the vehicle drifts with the current, take over or check the position sensors");
+  }
   emit(K::kStateChanged, 0, true, safety::AlertSeverity::kInfo, "mode", to_string(mode_));
 }
 

@@ -48,6 +48,14 @@ struct VehicleState {
   std::array<double, 3> usbl_position_ned{};
   bool usbl_valid = false;
   std::int64_t usbl_t_mono_ns = 0;
+  // Visual odometry over the seabed (the down-looking camera): the horizontal position (north,
+  // east) of the vehicle in the odometry's own frame (its origin is where it started), stamped
+  // with when the frame was exposed. visual_valid: the newest frame was trusted;
+  // visual_low_texture: the newest frame showed too little seabed texture to track.
+  std::array<double, 2> visual_position_ne{};
+  bool visual_valid = false;
+  bool visual_low_texture = false;
+  std::int64_t visual_t_mono_ns = 0;
   std::array<double, 3> rates_body{};  // p, q, r in rad/s
   double depth_m = 0;                  // positive down, from the depth sensor
   double internal_pressure_pa = 101325;

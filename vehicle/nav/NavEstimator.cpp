@@ -32,6 +32,16 @@ void NavConfig::validate() const {
   check(usbl_sigma_m > 0 && usbl_sigma_m < 100, "usbl_sigma_m", usbl_sigma_m, "0 to 100 m");
   check(usbl_gate > 0, "usbl_gate", usbl_gate, "> 0");
   check(usbl_reacquire_after >= 1, "usbl_reacquire_after", usbl_reacquire_after, ">= 1");
+  check(visual_sigma_m_s >= 0 && visual_sigma_m_s < 1, "visual_sigma_m_s", visual_sigma_m_s,
+        "0 to 1 m/s");
+  check(visual_scale_sigma >= 0 && visual_scale_sigma < 0.5, "visual_scale_sigma",
+        visual_scale_sigma, "0 to 0.5");
+  check(visual_timeout_s > 0 && visual_timeout_s <= 10, "visual_timeout_s", visual_timeout_s,
+        "0 to 10 s");
+  check(visual_velocity_gain >= 0 && visual_velocity_gain <= 1, "visual_velocity_gain",
+        visual_velocity_gain, "0 to 1");
+  check(visual_current_gain >= 0 && visual_current_gain <= 1, "visual_current_gain",
+        visual_current_gain, "0 to 1");
   check(max_sigma_m > 0, "max_sigma_m", max_sigma_m, "> 0 m");
   for (int i = 0; i < 2; ++i) {
     const auto k = static_cast<std::size_t>(i);
@@ -63,7 +73,11 @@ void NavEstimator::reset() {
   attitude_count_ = attitude_head_ = 0;
   anchor_count_ = anchor_head_ = 0;
   have_dvl_ = false;
+  visual_source_ = false;
   dvl_t_ns_ = 0;
+  have_visual_ = false;
+  visual_t_ns_ = 0;
+  visual_last_.setZero();
   anchor_.setZero();
   v_ne_.setZero();
   offset_.setZero();
@@ -121,21 +135,57 @@ void NavEstimator::on_dvl(const core::VehicleState& s) {
   const Eigen::Vector3d v_body(s.dvl_velocity_body[0], s.dvl_velocity_body[1],
                                s.dvl_velocity_body[2]);
   const Eigen::Vector3d v_ned = q * v_body;
-  const Eigen::Vector2d v_new(v_ned.x(), v_ned.y());
+  visual_source_ = false;
+  dead_reckon(s.dvl_t_mono_ns, {v_ned.x(), v_ned.y()}, nullptr, cfg_.dvl_sigma_m_s,
+              cfg_.dvl_scale_sigma, s.dvl_t_mono_ns, cfg_.velocity_gain, cfg_.current_gain);
+}
+
+void NavEstimator::on_visual(const core::VehicleState& s) {
+  const Eigen::Vector2d p(s.visual_position_ne[0], s.visual_position_ne[1]);
+  const std::int64_t t = s.visual_t_mono_ns;
+  const bool first = !have_visual_;
+  const Eigen::Vector2d step = p - visual_last_;
+  const std::int64_t t_prev = visual_t_ns_;
+  have_visual_ = true;
+  visual_t_ns_ = t;
+  visual_last_ = p;
+  // With a DVL the camera is not needed; its positions are still followed, so that a DVL
+  // dropping out hands over without a jump.
+  if (s.dvl_valid && !visual_source_) return;
+  visual_source_ = true;
+  if (first || !have_dvl_) {
+    // The first frame: the vehicle is where the estimate says; no velocity known yet.
+    const Eigen::Vector2d zero = Eigen::Vector2d::Zero();
+    dead_reckon(t, zero, &zero, cfg_.visual_sigma_m_s, cfg_.visual_scale_sigma, t,
+                cfg_.visual_velocity_gain, cfg_.visual_current_gain);
+    return;
+  }
+  // A position difference is the mean velocity over the interval: it holds at its middle.
+  const double dt = std::max(seconds(t - t_prev), 1e-3);
+  dead_reckon(t, step / dt, &step, cfg_.visual_sigma_m_s, cfg_.visual_scale_sigma,
+              t_prev + (t - t_prev) / 2, cfg_.visual_velocity_gain, cfg_.visual_current_gain);
+}
+
+void NavEstimator::dead_reckon(std::int64_t t_ns, const Eigen::Vector2d& v_new,
+                               const Eigen::Vector2d* step_in, double sigma_m_s, double scale_sigma,
+                               std::int64_t t_velocity_ns, double velocity_gain,
+                               double current_gain) {
   const bool first = !have_dvl_;
   if (have_dvl_) {
-    const double dt = std::min(seconds(s.dvl_t_mono_ns - dvl_t_ns_), cfg_.dvl_timeout_s);
+    // A camera step spans any gap of untrusted frames whole (it is a position difference).
+    const double gap = seconds(t_ns - dvl_t_ns_);
+    const double dt = visual_source_ ? gap : std::min(gap, cfg_.dvl_timeout_s);
     // Trapezoid between the two measurements: the velocity changed smoothly in between.
-    const Eigen::Vector2d step = 0.5 * (v_ne_ + v_new) * dt;
+    const Eigen::Vector2d step = step_in != nullptr ? *step_in : 0.5 * (v_ne_ + v_new) * dt;
     anchor_ += step;
-    const double sv = cfg_.dvl_sigma_m_s * dt;
-    const double ss = cfg_.dvl_scale_sigma * step.norm();
+    const double sv = sigma_m_s * dt;
+    const double ss = scale_sigma * step.norm();
     var_ += sv * sv + ss * ss + cfg_.random_walk_m_per_sqrt_s * cfg_.random_walk_m_per_sqrt_s * dt;
   } else {
     // The first measurement: the vehicle is where the estimate says (the start point).
     have_dvl_ = true;
   }
-  dvl_t_ns_ = s.dvl_t_mono_ns;
+  dvl_t_ns_ = t_ns;
   v_ne_ = v_new;
   if (first) {
     v_hat_ = v_new;
@@ -148,14 +198,14 @@ void NavEstimator::on_dvl(const core::VehicleState& s) {
   for (int k = 1; k <= velocity_count_; ++k) {
     const auto& e = velocity_ring_[static_cast<std::size_t>((velocity_head_ - k + vcap) % vcap)];
     predicted = e.p;
-    if (e.t_ns <= dvl_t_ns_) break;
+    if (e.t_ns <= t_velocity_ns) break;
   }
   const Eigen::Vector2d innovation = v_new - predicted;
-  const Eigen::Vector2d dv = cfg_.velocity_gain * innovation;
+  const Eigen::Vector2d dv = velocity_gain * innovation;
   v_hat_ += dv;
   if (!first) blend_v_ += dv;
   for (auto& e : velocity_ring_) e.p += dv;
-  current_ += cfg_.current_gain * innovation;
+  current_ += current_gain * innovation;
   const int cap = static_cast<int>(anchor_ring_.size());
   anchor_ring_[static_cast<std::size_t>(anchor_head_)] = {dvl_t_ns_, anchor_};
   anchor_head_ = (anchor_head_ + 1) % cap;
@@ -257,6 +307,8 @@ const NavEstimate& NavEstimator::update(const core::VehicleState& s,
   const Eigen::Vector2d v_before = v_ne_;
   const bool new_dvl = s.dvl_valid && (!have_dvl_ || s.dvl_t_mono_ns > dvl_t_ns_);
   if (new_dvl) on_dvl(s);
+  const bool new_visual = s.visual_valid && (!have_visual_ || s.visual_t_mono_ns > visual_t_ns_);
+  if (new_visual) on_visual(s);
   if (s.usbl_valid && s.usbl_t_mono_ns > usbl_t_ns_) on_usbl(s);
   update_depth(s, dt);
 
@@ -265,11 +317,16 @@ const NavEstimate& NavEstimator::update(const core::VehicleState& s,
   const double keep = cfg_.correction_blend_s > 0 ? std::exp(-dt / cfg_.correction_blend_s) : 0;
   blend_v_ *= keep;
   blend_p_ *= keep;
-  const bool dvl_alive = have_dvl_ && s.dvl_valid && seconds(t - dvl_t_ns_) <= cfg_.dvl_timeout_s;
+  // The camera's source stays alive through a few untrusted frames (a fish, a cloud of silt),
+  // up to its own timeout; the DVL's ends with its bottom lock.
+  const bool dvl_alive =
+      have_dvl_ && (visual_source_ ? seconds(t - dvl_t_ns_) <= cfg_.visual_timeout_s
+                                   : s.dvl_valid && seconds(t - dvl_t_ns_) <= cfg_.dvl_timeout_s);
   Eigen::Vector2d raw = Eigen::Vector2d::Zero();
   if (have_dvl_ && !raw_at(t, raw)) raw = anchor_;
   // A DVL measurement re-anchors the extrapolation: blend that jump in too.
-  if (have_last_p_ && new_dvl) blend_p_ += raw - (last_p_ + v_before * dt);
+  if (have_last_p_ && (new_dvl || (new_visual && visual_source_)))
+    blend_p_ += raw - (last_p_ + v_before * dt);
   last_p_ = raw;
   have_last_p_ = have_dvl_;
   const Eigen::Vector2d p = raw + offset_ - blend_p_;

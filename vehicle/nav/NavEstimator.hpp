@@ -26,6 +26,15 @@ struct NavConfig {
   double usbl_gate = 13.8;
   // After this many rejections in a row the estimate, not the fixes, is taken to be wrong.
   int usbl_reacquire_after = 6;
+  // Visual odometry (the down camera) as the dead-reckoning source when there is no DVL: its
+  // positions are differenced into steps; the noise of a step's velocity, the scale error
+  // (altitude), how long it may stay silent, and its share of the velocity innovation (smaller
+  // than the DVL's: a 10 Hz position difference is a noisier velocity).
+  double visual_sigma_m_s = 0.02;
+  double visual_scale_sigma = 0.02;
+  double visual_timeout_s = 0.5;
+  double visual_velocity_gain = 0.2;
+  double visual_current_gain = 0.1;
   // Past this 1-sigma the estimate is reported invalid.
   double max_sigma_m = 2.0;
   // Velocity between DVL measurements: predicted from the force the thrusters apply (first-
@@ -52,7 +61,8 @@ struct NavConfig {
 };
 
 // Navigation from the sensors, never the truth: horizontal position dead-reckoned from DVL
-// velocity rotated by the attitude measured when the DVL measured it, integrated from each
+// velocity rotated by the attitude measured when the DVL measured it (or, without a DVL, from the
+// steps of the down camera's visual odometry), integrated from each
 // DVL measurement's own time (so its latency costs nothing but extrapolation), and USBL fixes
 // fused as a delayed state: the fix is compared with the estimate at the fix's time
 // (interpolated from a short history), gated on the innovation, and the correction shifts
@@ -82,6 +92,13 @@ class NavEstimator {
   };
 
   void on_dvl(const core::VehicleState& s);
+  void on_visual(const core::VehicleState& s);
+  // One dead-reckoning measurement: the velocity v_new (NED) at t_ns and the step travelled
+  // since the last one (trapezoid of the velocities when step is null); t_velocity_ns is when
+  // the velocity holds (the middle of the interval for a position difference).
+  void dead_reckon(std::int64_t t_ns, const Eigen::Vector2d& v_new, const Eigen::Vector2d* step,
+                   double sigma_m_s, double scale_sigma, std::int64_t t_velocity_ns,
+                   double velocity_gain, double current_gain);
   void on_usbl(const core::VehicleState& s);
   void update_depth(const core::VehicleState& s, double dt);
   void predict_velocity(const Eigen::Vector2d& force_ne, double yaw, double dt);
@@ -98,12 +115,18 @@ class NavEstimator {
   std::array<Stamped2, 32> anchor_ring_{};
   int anchor_count_ = 0;
   int anchor_head_ = 0;
+  // The dead-reckoning source (DVL, or the camera without one): have_dvl_ and dvl_t_ns_ are
+  // its, whichever it is.
   bool have_dvl_ = false;
-  std::int64_t dvl_t_ns_ = 0;                         // newest DVL measurement time
-  Eigen::Vector2d anchor_ = Eigen::Vector2d::Zero();  // raw position at dvl_t_ns_
-  Eigen::Vector2d v_ne_ = Eigen::Vector2d::Zero();    // newest DVL velocity in NED
-  Eigen::Vector2d offset_ = Eigen::Vector2d::Zero();  // sum of fix corrections
-  double var_ = 0;                                    // per-axis variance, m^2
+  bool visual_source_ = false;  // the newest step came from the camera
+  std::int64_t dvl_t_ns_ = 0;   // newest DVL measurement time
+  bool have_visual_ = false;
+  std::int64_t visual_t_ns_ = 0;
+  Eigen::Vector2d visual_last_ = Eigen::Vector2d::Zero();  // newest odometry position
+  Eigen::Vector2d anchor_ = Eigen::Vector2d::Zero();       // raw position at dvl_t_ns_
+  Eigen::Vector2d v_ne_ = Eigen::Vector2d::Zero();         // newest DVL velocity in NED
+  Eigen::Vector2d offset_ = Eigen::Vector2d::Zero();       // sum of fix corrections
+  double var_ = 0;                                         // per-axis variance, m^2
   std::int64_t usbl_t_ns_ = 0;
   int usbl_rejected_in_row_ = 0;
   // Velocity predictor and its recent history (to compare a late DVL measurement with).

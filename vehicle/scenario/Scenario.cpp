@@ -200,13 +200,20 @@ ScenarioEvent parse_event(const json& j, const std::string& path, double duratio
     r.allow({"t_s", "action", "ned"});
     e.kind = K::kUsblBias;
     e.vec = r.vec3("ned", -10, 10, true);
+  } else if (action == "seabed") {
+    r.allow({"t_s", "action", "texture"});
+    e.kind = K::kSeabed;
+    e.texture = r.string("texture", "", true);
+    if (e.texture != "textured" && e.texture != "bare") {
+      fail(r.at("texture"), "must be textured or bare");
+    }
   } else if (action == "fault" || action == "clear_fault") {
     parse_fault(r, action == "fault", e);
   } else {
     fail(r.at("action"), "'" + action +
                              "' is not an action; use arm, disarm, set_mode, sticks, current, "
                              "gusts, thruster_fail, thruster_repair, thruster_disable, "
-                             "thruster_enable, sensor, usbl_bias, fault or clear_fault");
+                             "thruster_enable, sensor, usbl_bias, seabed, fault or clear_fault");
   }
   return e;
 }
@@ -216,7 +223,7 @@ ScenarioEvent parse_event(const json& j, const std::string& path, double duratio
 Scenario parse_scenario(const json& j) {
   const ObjectReader r(j, "");
   r.allow({"name", "description", "seed", "duration_s", "control_rate_hz", "hydro_preset",
-           "sensor_profile", "initial", "current", "usbl_bias_ned", "window", "trace_hz",
+           "sensor_profile", "initial", "current", "usbl_bias_ned", "seabed", "window", "trace_hz",
            "events"});
   Scenario s;
   s.name = r.string("name", "", true);
@@ -237,10 +244,22 @@ Scenario parse_scenario(const json& j) {
   if (std::find(profiles.begin(), profiles.end(), s.sensor_profile) == profiles.end()) {
     fail("sensor_profile", "'" + s.sensor_profile + "' is unknown; use one of " + join(profiles));
   }
+  if (r.has("seabed")) {
+    const ObjectReader b(r.get("seabed"), "seabed");
+    b.allow({"depth_m", "texture"});
+    s.seabed_depth_m = b.number("depth_m", s.seabed_depth_m, 1, 1000);
+    s.seabed = b.string("texture", s.seabed);
+    if (s.seabed != "textured" && s.seabed != "bare") {
+      fail("seabed.texture", "'" + s.seabed + "' is unknown; use one of textured, bare");
+    }
+  }
   if (r.has("initial")) {
     const ObjectReader i(r.get("initial"), "initial");
     i.allow({"depth_m", "heading_deg"});
     s.initial_depth_m = i.number("depth_m", s.initial_depth_m, 0, 9.5);
+    if (s.initial_depth_m > s.seabed_depth_m - 0.5) {
+      fail("initial.depth_m", "must be at least 0.5 m above seabed.depth_m");
+    }
     s.initial_heading_deg = i.number("heading_deg", 0, -180, 180);
   }
   if (r.has("current")) {
@@ -288,7 +307,8 @@ sim::SimConfig Scenario::sim_config() const {
   c.gust_clip_m_s = gust_clip_m_s;
   c.sensor_profile = sensor_profile;
   c.usbl_bias_ned = usbl_bias_ned;
-  c.seabed_depth_m = 30;
+  c.seabed_depth_m = seabed_depth_m;
+  c.seabed = seabed;
   return c;
 }
 

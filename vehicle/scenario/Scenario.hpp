@@ -30,6 +30,8 @@ struct ScenarioEvent {
     kUsblBias,         // ned
     kFault,            // fault, fault_params: injected as scorpiond's REST would
     kClearFault,       // fault
+    kSeabed,           // texture: what the down camera sees below from now on (silt stirred up,
+                       // or a featureless patch)
   };
   double t_s = 0;
   Kind kind = Kind::kArm;
@@ -38,6 +40,7 @@ struct ScenarioEvent {
   std::array<double, 3> vec{};     // steady_ned or ned
   double gust_sigma_m_s = 0, gust_time_s = 5, gust_clip_m_s = 0.1;
   int thruster = -1;
+  std::string texture;  // kSeabed: "textured" or "bare"
   std::string sensor;
   bool working = true;
   sim::faults::FaultKind fault = sim::faults::FaultKind::kLeak;
@@ -58,13 +61,16 @@ struct Scenario {
   std::array<double, 3> current_ned{};
   double gust_sigma_m_s = 0, gust_time_s = 5, gust_clip_m_s = 0.1;
   std::array<double, 3> usbl_bias_ned{};
+  // The seabed: open water (30 m, out of reach of every scripted depth) unless a scenario puts
+  // it within the down camera's sight; "textured" or "bare".
+  double seabed_depth_m = 30;
+  std::string seabed = "textured";
   double window_start_s = 0;
   double window_end_s = 60;
   double trace_hz = 10;
   std::vector<ScenarioEvent> events;  // sorted by t_s (stable)
 
-  // The simulator this dive starts: its sea and sensors, in open water (seabed at 30 m, out
-  // of reach of every scripted depth).
+  // The simulator this dive starts: its sea, seabed and sensors.
   [[nodiscard]] sim::SimConfig sim_config() const;
 };
 

@@ -36,6 +36,7 @@ nlohmann::json ScenarioReport::to_json() const {
           {"final_mode", final_mode},
           {"final_armed", final_armed},
           {"usbl_fixes", {{"accepted", usbl_accepted}, {"rejected", usbl_rejected}}},
+          {"visual_frames", {{"taken", visual_frames}, {"trusted", visual_trusted_frames}}},
           {"refused_commands", messages(refused)},
           {"alerts", messages(alerts)}};
 }

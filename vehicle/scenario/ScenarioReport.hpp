@@ -39,6 +39,8 @@ struct ScenarioReport {
   bool final_armed = false;
   std::uint32_t usbl_accepted = 0;
   std::uint32_t usbl_rejected = 0;
+  std::int64_t visual_frames = 0;  // down-camera frames taken (visual profile) and trusted
+  std::int64_t visual_trusted_frames = 0;
   std::vector<Message> refused;  // command results that failed
   std::vector<Message> alerts;
 

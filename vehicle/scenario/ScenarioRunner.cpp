@@ -1,11 +1,16 @@
 #include "vehicle/scenario/ScenarioRunner.hpp"
 
 #include <cmath>
+#include <memory>
+#include <mutex>
 #include <numbers>
+#include <stdexcept>
 
 #include "vehicle/core/Euler.hpp"
 #include "vehicle/core/ManualClock.hpp"
 #include "vehicle/rig/VehicleRig.hpp"
+#include "vehicle/sim/camera/SeabedOdometer.hpp"
+#include "vehicle/sim/render/PreparedScene.hpp"
 
 namespace scorpion::vehicle::scenario {
 
@@ -22,6 +27,25 @@ rig::RigConfig rig_config(const Scenario& sc, const control::ControlLoopConfig& 
   c.control.rate_hz = sc.control_rate_hz;
   c.control.initial_mode = control::ControlMode::kStabilize;
   return c;
+}
+
+// The scene the down camera of the visual profile sees: the simulator's default one at the
+// scenario's seabed depth (bare: featureless and empty). The seabed texture takes a second to
+// make, so it is made once per process and shared.
+std::shared_ptr<const sim::render::PreparedScene> seabed_scene(double depth_m, bool bare) {
+  static std::mutex mu;
+  static std::shared_ptr<const sim::render::PreparedScene> base;
+  std::lock_guard lock(mu);
+  if (!base) {
+    base = std::make_shared<const sim::render::PreparedScene>(sim::render::Scene::default_scene());
+  }
+  sim::render::Scene s = base->scene();
+  s.seabed_depth_m = depth_m;
+  if (bare) {
+    s.bare_seabed = true;
+    s.objects.clear();
+  }
+  return base->with(std::move(s));
 }
 
 double true_yaw(const sim::BodyState& b) {
@@ -41,6 +65,17 @@ ScenarioReport ScenarioRunner::run(std::vector<TraceRow>* trace) const {
   }
   core::ManualClock& clock = *vehicle.manual_clock();
   backend::SimBackend& sim = *vehicle.sim();
+  sim::camera::SeabedOdometer* odometer = nullptr;
+  if (sim.sensors().config().visual) {
+    try {
+      auto cam = std::make_unique<sim::camera::SeabedOdometer>(
+          seabed_scene(sc_.seabed_depth_m, sc_.seabed == "bare"));
+      odometer = cam.get();
+      sim.set_seabed_camera(std::move(cam));
+    } catch (const std::invalid_argument& e) {
+      throw ScenarioError("scenario '" + sc_.name + "': the down camera's scene: " + e.what());
+    }
+  }
   control::ControlLoop& loop = vehicle.loop();
   ScenarioReport rep;
   rep.name = sc_.name;
@@ -116,6 +151,11 @@ ScenarioReport ScenarioRunner::run(std::vector<TraceRow>* trace) const {
         break;
       case K::kUsblBias:
         sim.set_usbl_bias_ned({e.vec[0], e.vec[1], e.vec[2]});
+        break;
+      case K::kSeabed:
+        if (odometer != nullptr) {
+          odometer->set_scene(seabed_scene(sc_.seabed_depth_m, e.texture == "bare"));
+        }
         break;
       case K::kFault:
       case K::kClearFault:
@@ -223,6 +263,10 @@ ScenarioReport ScenarioRunner::run(std::vector<TraceRow>* trace) const {
   rep.final_armed = snap.armed;
   rep.usbl_accepted = loop.navigation().usbl_accepted;
   rep.usbl_rejected = loop.navigation().usbl_rejected;
+  if (odometer != nullptr) {
+    rep.visual_frames = odometer->frames();
+    rep.visual_trusted_frames = odometer->trusted_frames();
+  }
   return rep;
 }
 

@@ -46,6 +46,9 @@ struct SensorConfig {
   double usbl_outlier_probability = 0.01;
   double usbl_outlier_sigma_m = 3.0;
   Eigen::Vector3d usbl_bias_ned = Eigen::Vector3d::Zero();
+  // The down-looking camera's visual odometry (the camera itself is attached to the simulator
+  // as a SeabedCameraSensor: the renderer is not part of the physics).
+  bool visual = false;
   // BMP388 in the sealed electronics tube.
   double internal_pressure_pa = 101000;
   double internal_pressure_sigma_pa = 2;

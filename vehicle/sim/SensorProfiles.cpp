@@ -5,7 +5,7 @@
 namespace scorpion::vehicle::sim {
 
 std::vector<std::string> sensor_profile_names() {
-  return {"dvl", "usbl", "none"};
+  return {"dvl", "usbl", "visual", "none"};
 }
 
 SensorConfig sensor_profile(const std::string& name, std::uint64_t seed) {
@@ -17,6 +17,10 @@ SensorConfig sensor_profile(const std::string& name, std::uint64_t seed) {
   } else if (name == "usbl") {
     c.dvl = true;
     c.usbl = true;
+  } else if (name == "visual") {
+    c.dvl = false;
+    c.usbl = false;
+    c.visual = true;
   } else if (name == "none") {
     c.dvl = false;
     c.usbl = false;

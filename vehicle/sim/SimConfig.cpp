@@ -58,6 +58,10 @@ void SimConfig::validate() const {
     throw std::invalid_argument("simulator config: sensor_profile = '" + sensor_profile +
                                 "' is not allowed (one of: " + profiles + ")");
   }
+  if (seabed != "textured" && seabed != "bare") {
+    throw std::invalid_argument("simulator config: seabed = '" + seabed +
+                                "' is not allowed (one of: textured, bare)");
+  }
   for (int i = 0; i < 3; ++i) {
     const double b = usbl_bias_ned[static_cast<std::size_t>(i)];
     require(std::isfinite(b) && std::abs(b) <= 10, "usbl_bias_ned[" + std::to_string(i) + "]", b,

@@ -26,6 +26,9 @@ struct SimConfig {
   double step_s = 0.001;               // physics step, independent of the control rate
   double seabed_depth_m = 5;           // flat seabed: physics contact and the cameras' scene
   std::string sensor_profile = "dvl";  // see sensor_profile_names()
+  // What the seabed looks like to the cameras: "textured" (sand, ripples, stones) or "bare"
+  // (featureless silt, nothing on it).
+  std::string seabed = "textured";
   std::array<double, 3> usbl_bias_ned{0, 0, 0};  // m, a fixed USBL calibration error
 
   // Throws std::invalid_argument naming the field, the value and what is allowed.

@@ -182,3 +182,59 @@ TEST(NavEstimator, ConfigValidationNamesTheField) {
     EXPECT_NE(std::string(ex.what()).find("usbl_sigma_m"), std::string::npos);
   }
 }
+
+namespace {
+
+// The down camera's odometry at 10 Hz, 50 ms late: positions in its own frame (origin where it
+// started), plus a bounded error pattern (the odometry's, against a keyframe: it does not grow).
+core::VehicleState visual_at(std::int64_t t, const Eigen::Vector2d& v_ned, bool trusted,
+                             core::VehicleState prev) {
+  core::VehicleState s = prev;
+  s.t_mono_ns = t;
+  s.attitude_wxyz = core::quaternion_from_euler_zyx(0, 0, 0.3);
+  s.depth_m = 3.0;
+  const std::int64_t tm = ((t - 50 * kMs) / (100 * kMs)) * 100 * kMs;
+  if (t >= 50 * kMs && tm != s.visual_t_mono_ns) {
+    const double ts = static_cast<double>(tm) * 1e-9;
+    const Eigen::Vector2d p =
+        v_ned * ts + 0.004 * Eigen::Vector2d(std::sin(7 * ts), std::cos(5 * ts));
+    s.visual_valid = trusted;
+    s.visual_low_texture = !trusted;
+    s.visual_t_mono_ns = tm;
+    if (trusted) s.visual_position_ne = {p.x(), p.y()};
+  }
+  return s;
+}
+
+}  // namespace
+
+TEST(NavEstimator, TheDownCamerasPositionsDeadReckonWithoutADvl) {
+  nav::NavEstimator nav;
+  core::VehicleState s;
+  const Eigen::Vector2d v(0.2, -0.1);
+  for (std::int64_t t = 0; t <= 30'000 * kMs; t += kCycle) {
+    s = visual_at(t, v, true, s);
+    nav.update(s);
+  }
+  const auto& e = nav.estimate();
+  ASSERT_TRUE(e.position_valid);
+  ASSERT_TRUE(e.velocity_valid);
+  // 30 s at (0.2, -0.1) m/s: within the odometry's own few millimetres plus the 50 ms latency's
+  // extrapolation, not a growing error.
+  EXPECT_NEAR(e.position_ned[0], 6.0, 0.02);
+  EXPECT_NEAR(e.position_ned[1], -3.0, 0.02);
+  EXPECT_NEAR(e.velocity_ned[0], 0.2, 0.03);
+  EXPECT_NEAR(e.velocity_ned[1], -0.1, 0.03);
+  EXPECT_LT(e.horizontal_sigma_m, 0.2);
+
+  // Too little texture: untrusted frames; the source outlives a few of them, not 0.5 s.
+  const std::int64_t t0 = 30'000 * kMs;
+  bool valid_at_0_3 = false;
+  for (std::int64_t t = t0 + kCycle; t <= t0 + 1'000 * kMs; t += kCycle) {
+    s = visual_at(t, v, false, s);
+    nav.update(s);
+    if (t == t0 + 300 * kMs) valid_at_0_3 = nav.estimate().position_valid;
+  }
+  EXPECT_TRUE(valid_at_0_3);
+  EXPECT_FALSE(nav.estimate().position_valid);
+}

@@ -102,3 +102,55 @@ TEST(ScenarioBehaviour, ALeakAtDepthIsAlertedInTheOrderThePilotSeesIt) {
   EXPECT_NEAR(pressure, 10 + 3000.0 / 200, 0.1);
   EXPECT_TRUE(r.final_armed);  // the pilot decides; no automatic response by default
 }
+
+TEST(ScenarioBehaviour, TheDownCameraHoldsAStationWithin10CmIn0_3MPerSOfCurrent) {
+  // The figure: over the textured seabed, visual odometry alone (no DVL, no USBL),
+  // the sweep's current with gusts; 60 s held (15-75 s), rendered 160 x 90 at 10 Hz.
+  const auto r = ScenarioRunner(shipped("station_keep_visual")).run();
+  std::printf(
+      "visual station keeping, 60 s in 0.3 m/s: truth max %.3f m rms %.3f m, estimate "
+      "max %.3f m, depth max %.3f m, yaw max %.2f deg, %lld frames (%lld trusted)\n",
+      r.truth_horizontal_m.max(), r.truth_horizontal_m.rms(), r.control_horizontal_m.max(),
+      r.depth_m.max(), r.yaw_deg.max(), static_cast<long long>(r.visual_frames),
+      static_cast<long long>(r.visual_trusted_frames));
+  EXPECT_EQ(r.held_fraction, 1.0);
+  EXPECT_FALSE(r.has_alert("position_lost"));
+  EXPECT_LT(r.truth_horizontal_m.max(), 0.1);
+  EXPECT_GT(r.visual_frames, 740);
+  EXPECT_EQ(r.visual_trusted_frames, r.visual_frames);
+  EXPECT_LT(r.depth_m.max(), 0.05);
+}
+
+TEST(ScenarioBehaviour, AFeaturelessSeabedEndsVisualStationKeepingWithItsReason) {
+  const auto r = ScenarioRunner(shipped("visual_bare_seabed")).run();
+  bool in_time = false, says_why = false;
+  for (const auto& a : r.alerts) {
+    if (a.code != "position_lost") continue;
+    in_time |= a.t_s >= 20 && a.t_s < 21.5;
+    says_why |=
+        a.message.find("too little texture for visual station keeping") != std::string::npos;
+    std::printf("%.2f s %s: %s\n", a.t_s, a.code.c_str(), a.message.c_str());
+  }
+  EXPECT_TRUE(in_time);
+  EXPECT_TRUE(says_why);
+  EXPECT_EQ(r.final_mode, "depth_hold");
+  EXPECT_TRUE(r.final_armed);
+  EXPECT_EQ(r.held_fraction, 0.0);
+  EXPECT_LT(r.depth_m.max(), 0.05);
+
+  // Over a bare seabed from the start, station keeping is refused with the same reason.
+  Scenario bare = shipped("visual_bare_seabed");
+  bare.seabed = "bare";
+  bare.events.pop_back();
+  bare.duration_s = 3;
+  bare.window_start_s = 0;
+  bare.window_end_s = 3;
+  const auto b = ScenarioRunner(bare).run();
+  ASSERT_TRUE(b.was_refused("no_position"));
+  bool refused_why = false;
+  for (const auto& m : b.refused) {
+    refused_why |= m.message.find("too little texture") != std::string::npos;
+  }
+  EXPECT_TRUE(refused_why);
+  EXPECT_EQ(b.visual_trusted_frames, 0);
+}
