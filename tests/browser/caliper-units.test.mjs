@@ -5,7 +5,7 @@
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
 
-import { CaliperSession, errorText, formatLength, parseLength, toPicture } from '../../web/js/caliper-session.js';
+import { CaliperSession, errorText, formatLength, measuredName, parseLength, toPicture } from '../../web/js/caliper-session.js';
 
 const frame = { camera: 'front', seq: 812, width: 640, height: 360, captureUs: 1_700_000_000_000_000 };
 const point = (x, y) => ({ click: [x, y], refined: [x + 0.25, y - 0.5], undistorted: [x, y], refinement: 'corner', sigma_px: 0.2 });
@@ -95,4 +95,8 @@ test('errors read as the server said them', () => {
   assert.equal(errorText(410, { error: { code: 'frame_gone', message: 'frame_seq 5 is no longer kept', field: 'frame_seq' } }),
     'frame_seq 5 is no longer kept');
   assert.equal(errorText(502, null), 'the server answered 502');
+});
+
+test('a saved measurement is named after its camera and frame', () => {
+  assert.equal(measuredName('front', 812, new Date('2026-12-22T10:31:07.250Z')), 'scorpion-front-812-measured-2026-12-22T10-31-07Z.jpg');
 });

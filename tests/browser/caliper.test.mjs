@@ -3,13 +3,14 @@
 // freezes the picture with the measure tool, clicks the plate's far edge (its truth corners, a
 // pixel or two off, from the truth detection of the frozen frame's seq) as the reference,
 // types 0.50, then clicks the T's bar (0.36 m) and the stem's foot (0.10 m): each length is
-// drawn on the frozen frame with its +/- sigma and the bar is checked against the truth. Then
+// drawn on the frozen frame with its +/- sigma, the bar is checked against the truth and the
+// frame is saved with the drawn results as a JPEG. Then
 // the pilot's console: the tool freezes, a server error (its frame no longer kept) shows next
 // to the picture, Esc returns to live without disarming. Screenshots at 1366x768,
 // 1024x768 and 768x1024 (tests/artifacts/caliper-*.png).
 //   SCORPIOND=build/release/server/scorpiond node --test tests/browser/caliper.test.mjs
 import assert from 'node:assert/strict';
-import { mkdir, mkdtemp } from 'node:fs/promises';
+import { mkdir, mkdtemp, readFile } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { test } from 'node:test';
@@ -137,6 +138,15 @@ test('caliper: freeze, reference, lengths drawn with sigma, errors, back to live
     }, c.bar);
     assert.ok(inked > 0, 'the bar\'s line is drawn');
     await shots(page, 'measured');
+    // Saved: the frozen frame with the marks, as a JPEG named after its frame.
+    const download = page.waitForEvent('download', { timeout: 10_000 });
+    await page.click('.caliper-save');
+    const file = await download;
+    assert.match(file.suggestedFilename(), new RegExp(`^scorpion-front-${seq}-measured-.*\\.jpg$`));
+    const saved = path.join(ARTIFACTS, 'caliper-saved.jpg');
+    await file.saveAs(saved);
+    const head = (await readFile(saved)).subarray(0, 3);
+    assert.deepEqual([...head], [0xff, 0xd8, 0xff], 'a JPEG');
 
     // Back to live with the button.
     await page.click('.caliper-live');

@@ -30,6 +30,12 @@ export function toPicture(clientX, clientY, box, width, height) {
   return [Math.min(Math.max(x, 0), width - 1), Math.min(Math.max(y, 0), height - 1)];
 }
 
+/** File name for the frozen frame `seq` of `camera` with its measurements, saved at `date`. */
+export function measuredName(camera, seq, date) {
+  const stamp = date.toISOString().replace(/[:]/g, '-').replace(/\.\d+Z$/, 'Z');
+  return `scorpion-${camera}-${seq}-measured-${stamp}.jpg`;
+}
+
 /** What a refused request says to the operator: the server's message, or the status. */
 export function errorText(status, body) {
   const e = body?.error;

@@ -3,8 +3,9 @@
 // operator clicks a reference's two ends and types its length, then clicks pairs of points;
 // the server measures each pair on that very frame (POST /api/v1/measure with frame_seq) and
 // the length with its +/- sigma is drawn on the frozen picture. Esc or "live" returns to the
-// video. Works for pilot and observer (measuring moves nothing). Steps in caliper-session.js.
-import { CaliperSession, errorText, toPicture } from './caliper-session.js';
+// video; "save" downloads the frozen frame with the measurements drawn as a JPEG. Works for
+// pilot and observer (measuring moves nothing). Steps in caliper-session.js.
+import { CaliperSession, errorText, measuredName, toPicture } from './caliper-session.js';
 
 const COLOURS = { reference: '#ffd54f', target: '#4dd0e1', measuring: '#b0bec5', failed: '#ef5350', pending: '#4dd0e1' };
 
@@ -36,6 +37,7 @@ export class CaliperTool {
         <span class="caliper-actions">
           <button type="button" class="caliper-new-ref" title="forget the reference and its results, click a new one">new reference</button>
           <button type="button" class="caliper-clear" title="forget the results, keep the reference">clear</button>
+          <button type="button" class="caliper-save" title="save the frozen frame with the measurements drawn on it as a JPEG">▣ save</button>
           <button type="button" class="caliper-live" title="back to the live video (Esc)">▶ live</button>
         </span>
       </div>
@@ -57,6 +59,7 @@ export class CaliperTool {
       this.onLength();
     });
     this.el.querySelector('.caliper-live').addEventListener('click', () => this.close());
+    this.el.querySelector('.caliper-save').addEventListener('click', () => this.save());
     this.el.querySelector('.caliper-clear').addEventListener('click', () => {
       this.session?.clearTargets();
       this.render();
@@ -151,6 +154,32 @@ export class CaliperTool {
     this.frameLabel.textContent = `${camera.id} frame ${seq} (frozen)`;
     if (note) this.showError(note, 'note');
     this.render();
+  }
+
+  /** The frozen frame with what is drawn on it, downloaded as a JPEG named after its frame. */
+  save() {
+    const s = this.session;
+    if (s === null) return;
+    const c = this.doc.createElement('canvas');
+    c.width = s.frame.width;
+    c.height = s.frame.height;
+    const ctx = c.getContext('2d');
+    ctx.drawImage(this.img, 0, 0, c.width, c.height);
+    ctx.drawImage(this.canvas, 0, 0, c.width, c.height);
+    const name = measuredName(s.frame.camera, s.frame.seq, new Date());
+    c.toBlob((blob) => {
+      if (blob === null) {
+        this.showError('the browser could not encode the JPEG');
+        return;
+      }
+      const a = this.doc.createElement('a');
+      a.href = URL.createObjectURL(blob);
+      a.download = name;
+      a.click();
+      setTimeout(() => URL.revokeObjectURL(a.href), 10_000);
+      this.el.dataset.saved = name;
+      this.say(`measurements saved as ${name}`, 'ok');
+    }, 'image/jpeg', 0.92);
   }
 
   async get(url) {
