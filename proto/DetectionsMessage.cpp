@@ -18,6 +18,7 @@ nlohmann::json object_json(const vehicle::image::Detection& d) {
                       {"score", d.score},
                       {"detector", d.detector},
                       {"track_id", d.track_id}};
+  if (d.distance_sigma_m > 0) o["distance_sigma_m"] = d.distance_sigma_m;
   if (!d.keypoints.empty()) o["keypoints"] = points_json(d.keypoints);
   if (d.endpoints_px) {
     const auto& e = *d.endpoints_px;

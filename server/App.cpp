@@ -5,7 +5,9 @@
 
 #include "server/Server.hpp"
 #include "server/mavlink/LinkFactory.hpp"
+#include "server/perception/PerceptionConfig.hpp"
 #include "vehicle/core/SteadyClock.hpp"
+#include "vehicle/perception/dnn/ShippedModel.hpp"
 #include "vehicle/rig/VehicleRig.hpp"
 #include "vehicle/sim/camera/BuiltInRenderer.hpp"
 
@@ -56,6 +58,12 @@ App::~App() = default;
 
 int App::run() {
   auto& p = *parts_;
+  // Before anything starts: a known size for a class no detector names is a typo to fix.
+  if (cfg_.known_sizes_m) {
+    perception::check_known_sizes(*cfg_.known_sizes_m, cfg_.cameras, cfg_.perception,
+                                  vehicle::perception::dnn::ShippedModel::default_dir());
+  }
+  const auto sizes = perception::known_sizes_or_default(cfg_.known_sizes_m);
   p.rig.configure();
   p.server.start();
   p.rig.loop().start();
@@ -69,7 +77,7 @@ int App::run() {
                            return sim != nullptr && sim->truth_pose().read(pose);
                          });
   // Detectors on every camera that has them, each on a worker of its own.
-  p.server.perception().start(cfg_.cameras, cfg_.perception);
+  p.server.perception().start(cfg_.cameras, cfg_.perception, sizes);
   // The topside Janus, when configured: RTP off the cameras' encoders, its API on a thread.
   p.server.janus().start();
 

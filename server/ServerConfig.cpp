@@ -436,6 +436,9 @@ void apply_config_json(const json& j, ServerConfig& cfg, const std::string& orig
     }
     if (section == "perception") {  // an object of cameras by id
       cfg.perception = perception::perception_from_json(body, origin);
+      if (body.contains("known_sizes_m")) {
+        cfg.known_sizes_m = perception::known_sizes_from_json(body["known_sizes_m"], origin);
+      }
       continue;
     }
     if (section == "auth" || section == "pilot") {  // server/auth/AuthConfig
@@ -510,6 +513,7 @@ json config_json(const ServerConfig& cfg) {
   for (const auto& c : cfg.cameras) j["cameras"][c.id] = video::camera_config_json(c);
   j["thrusters"] = thruster_layout_json(cfg.thrusters);
   j["perception"] = perception::perception_json(cfg.perception);
+  j["perception"]["known_sizes_m"] = perception::known_sizes_or_default(cfg.known_sizes_m);
   j["auth"] = auth::auth_section_json(cfg.auth);
   j["pilot"] = auth::pilot_section_json(cfg.auth);
   j["alerts"] = alerts::alerts_section_json(cfg.control);

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -65,6 +66,9 @@ struct ServerConfig {
       vehicle::media::capture::default_cameras();
   // Perception: the `perception` section, per camera id (server/perception/PerceptionConfig).
   perception::PerceptionConfig perception;
+  // `perception.known_sizes_m`: sizes by class that detections are ranged from; none given:
+  // the simulator's markers (perception::known_sizes_or_default).
+  std::optional<vehicle::measure::KnownSizes> known_sizes_m;
   // Accounts and the pilot lease: the `auth` and `pilot` sections (server/auth/AuthConfig).
   auth::AuthConfig auth;
   // The topside Janus the cameras are pushed to: the `janus` section (server/janus/JanusConfig).

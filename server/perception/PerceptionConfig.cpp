@@ -2,7 +2,10 @@
 
 #include <stdexcept>
 
+#include "vehicle/perception/dnn/ClassNames.hpp"
 #include "vehicle/perception/dnn/ShippedModel.hpp"
+#include "vehicle/perception/markers/MarkerDetector.hpp"
+#include "vehicle/sim/render/Scene.hpp"
 
 namespace scorpion::server::perception {
 
@@ -143,6 +146,7 @@ PerceptionConfig perception_from_json(const json& section, const std::string& or
   if (!section.is_object()) fail("", "must be an object of cameras by id");
   PerceptionConfig out;
   for (const auto& [camera, body] : section.items()) {
+    if (camera == "known_sizes_m") continue;  // not a camera: known_sizes_from_json
     if (auto e = unknown_key(body, {"detectors", "preprocess", "yolo"}, camera)) {
       fail(camera, e->message);
     }
@@ -177,6 +181,83 @@ PerceptionConfig perception_from_json(const json& section, const std::string& or
     out[camera] = cp;
   }
   return out;
+}
+
+vehicle::measure::KnownSizes known_sizes_from_json(const json& sizes, const std::string& origin) {
+  auto fail = [&](const std::string& key, const std::string& why) {
+    throw std::runtime_error(origin + ": key 'perception.known_sizes_m" + key + "': " + why);
+  };
+  if (!sizes.is_object()) {
+    fail("", "must be an object of sizes in metres by class, e.g. {\"marker_red_T\": 0.5}");
+  }
+  vehicle::measure::KnownSizes out;
+  for (const auto& [cls, v] : sizes.items()) {
+    if (cls.empty()) fail("", "a class name is empty");
+    if (!v.is_number()) fail("." + cls, "must be a number of metres, got " + v.dump());
+    const double m = v.get<double>();
+    if (!(m >= 0.005 && m <= 50)) {
+      fail("." + cls, "size " + v.dump() + " m must be within 0.005..50 m (the object's side)");
+    }
+    out[cls] = m;
+  }
+  return out;
+}
+
+vehicle::measure::KnownSizes known_sizes_or_default(
+    const std::optional<vehicle::measure::KnownSizes>& configured) {
+  if (configured) return *configured;
+  return vehicle::sim::render::Scene::default_scene().known_sizes();
+}
+
+std::set<std::string> nameable_classes(
+    const std::vector<vehicle::media::capture::CameraConfig>& cameras, const PerceptionConfig& cfg,
+    const std::string& model_dir, bool& complete) {
+  using vehicle::media::capture::CameraKind;
+  complete = true;
+  std::set<std::string> out;
+  for (const auto& camera : cameras) {
+    if (camera.kind == CameraKind::kSynthetic) {
+      for (const auto& c : vehicle::sim::render::Scene::default_scene().classes()) out.insert(c);
+    }
+    if (camera.kind == CameraKind::kTest && camera.pattern == "ball") out.insert("ball");
+    for (const auto& name : pixel_detectors_for(camera, cfg)) {
+      if (name == "cracks") out.insert("crack");
+      if (name != "markers") continue;
+      for (const auto& colour : vehicle::perception::markers::MarkerDetector::default_colours()) {
+        namespace mk = vehicle::perception::markers;
+        for (const auto shape :
+             {mk::MarkerShape::kT, mk::MarkerShape::kSquare, mk::MarkerShape::kCircle}) {
+          out.insert("marker_" + colour.name + "_" + std::string(mk::shape_name(shape)));
+        }
+      }
+    }
+    if (const auto yolo = yolo_for(camera, cfg, model_dir)) {
+      std::vector<std::string> names;
+      std::string why;
+      if (dnn::ClassNames::load(yolo->classes, names, why)) {
+        out.insert(names.begin(), names.end());
+      } else {
+        complete = false;
+      }
+    }
+  }
+  return out;
+}
+
+void check_known_sizes(const vehicle::measure::KnownSizes& sizes,
+                       const std::vector<vehicle::media::capture::CameraConfig>& cameras,
+                       const PerceptionConfig& cfg, const std::string& model_dir) {
+  bool complete = true;
+  const auto classes = nameable_classes(cameras, cfg, model_dir, complete);
+  if (!complete) return;  // a model's names are not known: its own load reports why
+  for (const auto& [cls, size] : sizes) {
+    if (classes.count(cls) != 0) continue;
+    std::string list;
+    for (const auto& c : classes) list += (list.empty() ? "" : ", ") + c;
+    throw std::runtime_error("key 'perception.known_sizes_m." + cls + "': no detector of this " +
+                             "server names class '" + cls + "' (they name: " + list +
+                             "); correct the class or remove it");
+  }
 }
 
 std::vector<std::string> pixel_detectors_for(const vehicle::media::capture::CameraConfig& camera,
@@ -225,7 +306,10 @@ std::string perception_keys_reference() {
          "        score_threshold (0.25), class_thresholds {name: t}, iou_threshold (0.45),\n"
          "        max_detections (100); live: PUT /api/v1/perception/<camera>/yolo; null: none.\n"
          "        Default on the front camera: Scorpion's own model "
-         "(data/models/scorpion-objects)\n";
+         "(data/models/scorpion-objects)\n"
+         "  perception.known_sizes_m (object, default the simulator's markers): {\"<class>\": m}\n"
+         "      the physical size (a plate's side, a circle's diameter) every detection of the\n"
+         "      class is ranged from (distance_m, distance_sigma_m); {}: none\n";
 }
 
 }  // namespace scorpion::server::perception

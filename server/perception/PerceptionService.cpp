@@ -31,7 +31,8 @@ PerceptionService::~PerceptionService() {
 }
 
 void PerceptionService::start(const std::vector<CameraConfig>& cameras,
-                              const PerceptionConfig& perception) {
+                              const PerceptionConfig& perception,
+                              const vehicle::measure::KnownSizes& known_sizes) {
   for (const auto& cfg : cameras) {
     auto* pipe = cameras_.pipeline(cfg.id);
     if (pipe == nullptr) continue;  // failed to build: the video service reported why
@@ -80,11 +81,17 @@ void PerceptionService::start(const std::vector<CameraConfig>& cameras,
     if (detectors.empty()) continue;
     auto& tracking = tracking_[cfg.id];
     tracking = std::make_unique<CameraTracking>();
+    // Ranges from the camera's own model (the simulator's cameras: the renderer's lens); used
+    // on the worker's thread only.
+    auto ranger =
+        std::make_shared<vehicle::measure::DetectionRanger>(pipe->intrinsics(), known_sizes);
     auto worker = std::make_unique<vp::DetectorWorker>(
         cfg.id, pipe->intrinsics(), std::move(detectors),
-        [this, pipe, t = tracking.get()](const vp::DetectorWorker::Result& r) {
-          // Track ids before anything leaves: the overlay, /ws and the counts agree.
+        [this, pipe, ranger, t = tracking.get()](const vp::DetectorWorker::Result& r) {
+          // Ranges and track ids before anything leaves: the overlay, /ws, the log and the
+          // counts agree.
           vp::DetectorWorker::Result tracked = r;
+          ranger->annotate(tracked.detections, tracked.width, tracked.height);
           {
             const std::lock_guard lock(t->mu);
             t->tracker.update(tracked.detections, tracked.info.t_capture_mono_ns);

@@ -28,8 +28,9 @@ class WsHub;
 namespace scorpion::server::perception {
 
 // Perception on the network side: one DetectorWorker per camera that has detectors, fed from
-// the camera's frame branch (newest frame wins, on the worker's own thread), whose results go
-// back to the camera for the burned-in overlay and, as `detections` messages built in proto/,
+// the camera's frame branch (newest frame wins, on the worker's own thread), whose results are
+// tracked, ranged where their class has a known size (perception.known_sizes_m), and go back
+// to the camera for the burned-in overlay and, as `detections` messages built in proto/,
 // to every /ws client. Which detectors a camera gets: the simulator's ground truth ("truth")
 // for a synthetic camera, the bright-blob detector ("blob") for the test camera's ball, the
 // pixel detectors ("markers", "cracks"; by default on every camera but test patterns, else as
@@ -44,8 +45,10 @@ class PerceptionService {
   PerceptionService& operator=(const PerceptionService&) = delete;
 
   // After the cameras were added to the set (their pipelines may already play).
+  // known_sizes: the classes whose detections get a range (vehicle/measure/DetectionRanger).
   void start(const std::vector<vehicle::media::capture::CameraConfig>& cameras,
-             const PerceptionConfig& perception = {});
+             const PerceptionConfig& perception = {},
+             const vehicle::measure::KnownSizes& known_sizes = {});
   // The perception routes under /api/v1/perception; false when path is not one of them.
   using Respond = std::function<void(Response)>;
   bool handle(const Request& req, const std::string& path, const Respond& respond);

@@ -34,7 +34,7 @@ void append_points(std::string& out, const std::vector<Detection::Point>& points
 
 std::string DetectionCsv::header() {
   return "t_utc_us,t_mono_ns,camera,seq,detector,class,score,x0_px,y0_px,x1_px,y1_px,track_id,"
-         "object_id,distance_m,keypoints_px,polyline_px,endpoints_px\n";
+         "object_id,distance_m,distance_sigma_m,keypoints_px,polyline_px,endpoints_px\n";
 }
 
 void DetectionCsv::append_field(std::string& out, std::string_view text) {
@@ -77,6 +77,8 @@ void DetectionCsv::append_rows(std::string& out, std::string_view camera,
     append_int(out, d.id);
     out += ',';
     append_number(out, d.distance_m, 3);
+    out += ',';
+    append_number(out, d.distance_sigma_m, 3);
     out += ',';
     append_points(out, d.keypoints);
     out += ',';

@@ -8,7 +8,7 @@ if(NOT EXISTS ${SCORPION_NODE_MODULES}/ws)
 endif()
 
 foreach(name rest ws_pilot ws_errors ws_failsafe lifecycle video thrusters parameters recording shutdown limits
-             detections detection_log ardusub manipulators faults measure photosphere)
+             detections detection_log ardusub manipulators faults measure photosphere distance)
   add_test(NAME integration.${name}
            COMMAND ${NODE_EXECUTABLE} --test --test-reporter=spec
                    ${CMAKE_CURRENT_SOURCE_DIR}/${name}.test.mjs)

@@ -10,8 +10,9 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import {
-  Client, openapiValidators, pushInput, schemaValidators, startServer, rest, sleep, waitFor,
+  Client, openapiValidators, schemaValidators, startServer, rest, sleep,
 } from './lib/scorpiond.mjs';
+import { flyToThePlate } from './lib/fly-to-plate.mjs';
 
 let srv;
 
@@ -85,22 +86,7 @@ test('the T measured on the live front camera against its plate', async () => {
   await client.open();
   const hello = await client.hello('pilot', 'measure-test');
   assert.equal(hello.role, 'pilot');
-  const push = pushInput(client, [0, 0, 0, 0]);
-  client.send({ type: 'arm', id: 1 });
-  await client.next((m) => m.type === 'ack' && m.id === 1, 10000);
-  client.send({ type: 'set_mode', id: 2, mode: 'station_keep' });
-  await client.next((m) => m.type === 'ack' && m.id === 2, 10000);
-  // To 0.75 m above the seabed (5 m) and 1.85 m north: the 30-degree front camera then looks
-  // at the plate (3.5 m north) from 1.6 m. Sticks: axes[3] -1 forward, axes[1] +1 down.
-  const pose = () => client.messages.findLast((m) => m.type === 'telemetry')?.pose ?? { x: 0, z: 0 };
-  await waitFor(async () => {
-    const p = pose();
-    push.axes = [0, p.z < 4.2 ? 0.8 : 0, 0, p.x < 1.8 ? -0.6 : 0];
-    await sleep(100);
-    return { ok: p.z >= 4.2 && p.x >= 1.8, p };
-  }, 60000, 'the vehicle at the plate', 100);
-  push.axes = [0, 0, 0, 0];
-  await sleep(3000); // station keeping settles where the sticks let go
+  const push = await flyToThePlate(client);
   let result = null;
   let plateSide = 0;
   const tried = []; // what each attempt saw, for the failure message

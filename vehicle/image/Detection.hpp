@@ -20,6 +20,7 @@ struct Detection {
   std::uint64_t track_id = 0;      // 0: not tracked
   std::array<float, 4> bbox_px{};  // x0, y0, x1, y1 in the frame
   float distance_m = 0;            // 0: unknown
+  float distance_sigma_m = 0;      // its one-sigma error when estimated; 0: none given
   float score = 1;                 // 0..1
   std::vector<Point> keypoints;    // named points of the class, in the class's order
   // A line object's axis (x0, y0, x1, y1 px), unclipped: it may lie outside the frame.

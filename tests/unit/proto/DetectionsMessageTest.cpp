@@ -104,6 +104,7 @@ TEST(DetectionsMessage, CarriesTheFrameAndTodaysFieldsOfEveryObject) {
   EXPECT_EQ(o["track_id"], 0);
   // Only what the detector gave: a box has no points.
   EXPECT_FALSE(o.contains("keypoints"));
+  EXPECT_FALSE(o.contains("distance_sigma_m"));
   EXPECT_FALSE(o.contains("endpoints"));
   EXPECT_FALSE(o.contains("polyline"));
   const auto schema = detections_schema();
@@ -117,6 +118,7 @@ TEST(DetectionsMessage, PointsEndpointsAndPolylinesWhenPresentMatchTheSchema) {
   pipe.id = 5;
   pipe.track_id = 9;
   pipe.distance_m = 4.5F;
+  pipe.distance_sigma_m = 0.12F;  // an estimate from the pipe's known size
   pipe.endpoints_px = std::array<float, 4>{-40, 30, 700, 90};
   vehicle::image::Detection crack;
   crack.detector = "cracks";
@@ -127,6 +129,8 @@ TEST(DetectionsMessage, PointsEndpointsAndPolylinesWhenPresentMatchTheSchema) {
   ASSERT_EQ(m["objects"].size(), 2U);
   EXPECT_EQ(m["objects"][0]["endpoints"], json({-40.0, 30.0, 700.0, 90.0}));
   EXPECT_EQ(m["objects"][0]["track_id"], 9);
+  EXPECT_FLOAT_EQ(m["objects"][0]["distance_sigma_m"].get<float>(), 0.12F);
+  EXPECT_FALSE(m["objects"][1].contains("distance_sigma_m"));  // no estimate
   EXPECT_EQ(m["objects"][1]["keypoints"], json({{1.0, 2.0}, {3.0, 4.0}, {5.0, 6.0}}));
   EXPECT_EQ(m["objects"][1]["polyline"][2], json({30.0, 12.0}));
   const auto schema = detections_schema();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <opencv2/imgproc.hpp>
 
 namespace scorpion::vehicle::media::capture {
@@ -14,6 +15,13 @@ std::array<unsigned char, 3> I420Painter::class_rgb(const std::string& cls) {
   if (cls == "pipe") return {64, 200, 255};
   if (cls == "ball") return {255, 160, 0};  // the test camera's detector
   return {255, 255, 255};
+}
+
+std::string I420Painter::label(const image::Detection& d) {
+  if (!(d.distance_m > 0)) return d.cls;
+  char buf[32];
+  std::snprintf(buf, sizeof buf, " %.1f m", static_cast<double>(d.distance_m));
+  return d.cls + buf;
 }
 
 void I420Painter::draw(const image::I420View& img,
@@ -39,7 +47,8 @@ void I420Painter::draw(const image::I420View& img,
     cv::rectangle(u, p0 / 2, p1 / 2, cv::Scalar(uu), 1);
     cv::rectangle(v, p0 / 2, p1 / 2, cv::Scalar(vv), 1);
     const cv::Point label(p0.x + 2, std::max(12, p0.y - 4));
-    cv::putText(y, d.cls, label, cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(yy), 1, cv::LINE_AA);
+    cv::putText(y, I420Painter::label(d), label, cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(yy), 1,
+                cv::LINE_AA);
   }
 }
 

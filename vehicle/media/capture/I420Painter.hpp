@@ -16,6 +16,9 @@ class I420Painter {
  public:
   // A colour per class (the console uses the same table), as RGB.
   static std::array<unsigned char, 3> class_rgb(const std::string& cls);
+  // What the box says: the class, and its distance when known ("marker_red_T 2.4 m"), as the
+  // console's overlay label does.
+  static std::string label(const image::Detection& d);
   static void draw(const image::I420View& img, const std::vector<image::Detection>& detections);
 };
 

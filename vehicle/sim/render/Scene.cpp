@@ -112,6 +112,27 @@ Scene Scene::default_scene() {
   return s;
 }
 
+std::map<std::string, double> Scene::known_sizes() const {
+  std::map<std::string, double> sizes;
+  std::set<std::string> mixed;
+  for (const auto& object : objects) {
+    const auto* m = std::get_if<Marker>(&object);
+    if (m == nullptr) continue;
+    const auto [it, added] = sizes.emplace(m->cls, m->size_m);
+    if (!added && it->second != m->size_m) mixed.insert(m->cls);
+  }
+  for (const auto& cls : mixed) sizes.erase(cls);
+  return sizes;
+}
+
+std::set<std::string> Scene::classes() const {
+  std::set<std::string> out;
+  for (const auto& object : objects) {
+    std::visit([&](const auto& o) { out.insert(o.cls); }, object);
+  }
+  return out;
+}
+
 void Scene::validate() const {
   if (!(seabed_depth_m > 0.2 && seabed_depth_m <= 200)) {
     throw std::invalid_argument("scene.seabed_depth_m " + std::to_string(seabed_depth_m) +

@@ -1,6 +1,8 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
+#include <set>
 #include <string>
 #include <variant>
 #include <vector>
@@ -126,6 +128,13 @@ struct Scene {
   static Scene default_scene();
   // Throws std::invalid_argument naming the object (by id) and the field that is wrong.
   void validate() const;
+  // The physical size of every class whose objects are flat plates of one size (the markers:
+  // a plate's side, a circle's diameter), by class: what a detection of one is ranged from.
+  // A class whose objects differ in size, and the other objects (a bottle or a pipe lying at
+  // any angle, a pulsing jellyfish: no one extent faces the camera), are left out.
+  [[nodiscard]] std::map<std::string, double> known_sizes() const;
+  // Every class name the scene's objects have.
+  [[nodiscard]] std::set<std::string> classes() const;
 };
 
 }  // namespace scorpion::vehicle::sim::render

@@ -2,6 +2,7 @@
 
 #include "server/ServerConfig.hpp"
 #include "server/perception/PerceptionConfig.hpp"
+#include "vehicle/perception/dnn/ShippedModel.hpp"
 
 using namespace scorpion::server;
 using nlohmann::json;
@@ -113,4 +114,44 @@ TEST(PerceptionConfig, TheFrontCameraRunsTheShippedModelUnlessToldOtherwise) {
   ASSERT_TRUE(perception::yolo_for(down, sc.perception, "/models"));
   EXPECT_EQ(perception::yolo_for(down, sc.perception, "/models")->model, "d.onnx");
   EXPECT_TRUE(perception::perception_json(sc.perception)["front"]["yolo"].is_null());
+}
+
+TEST(PerceptionConfig, KnownSizesAreReadByClassAndDefaultToTheSimulatorsMarkers) {
+  ServerConfig cfg;
+  EXPECT_EQ(perception::known_sizes_or_default(cfg.known_sizes_m).at("marker_red_T"), 0.5);
+  apply_config_json(json::parse(R"({"perception": {"known_sizes_m": {"marker_blue_square": 0.25},
+                                     "front": {"detectors": ["markers"]}}})"),
+                    cfg, "test");
+  ASSERT_TRUE(cfg.known_sizes_m);
+  EXPECT_EQ(perception::known_sizes_or_default(cfg.known_sizes_m),
+            (scorpion::vehicle::measure::KnownSizes{{"marker_blue_square", 0.25}}));
+  EXPECT_EQ(cfg.perception.count("known_sizes_m"), 0U);  // not a camera
+  EXPECT_EQ(config_json(cfg)["perception"]["known_sizes_m"]["marker_blue_square"], 0.25);
+  for (const auto& [text, key] : std::vector<std::pair<const char*, std::string>>{
+           {R"({"marker_red_T": -0.5})", "perception.known_sizes_m.marker_red_T"},
+           {R"({"marker_red_T": "big"})", "perception.known_sizes_m.marker_red_T"},
+           {R"([0.3])", "perception.known_sizes_m'"}}) {
+    try {
+      perception::known_sizes_from_json(json::parse(text), "test");
+      ADD_FAILURE() << text;
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(PerceptionConfig, AKnownSizeForAClassNoDetectorNamesIsAnError) {
+  const auto cameras = scorpion::vehicle::media::capture::default_cameras();
+  const perception::PerceptionConfig none;
+  const std::string models = scorpion::vehicle::perception::dnn::ShippedModel::default_dir();
+  EXPECT_NO_THROW(perception::check_known_sizes(
+      {{"marker_red_T", 0.5}, {"jellyfish", 0.25}, {"crack", 1.0}}, cameras, none, models));
+  try {
+    perception::check_known_sizes({{"marker_purple_T", 0.3}}, cameras, none, models);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("perception.known_sizes_m.marker_purple_T"),
+              std::string::npos)
+        << e.what();
+  }
 }

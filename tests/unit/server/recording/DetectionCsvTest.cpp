@@ -34,6 +34,8 @@ TEST(DetectionCsv, OneRowPerDetectionWithPointsCompactly) {
   marker.track_id = 17;
   marker.bbox_px = {10.04F, 20.06F, 30.5F, 40.0F};
   marker.score = 0.87654F;
+  marker.distance_m = 2.345F;  // estimated from its known size
+  marker.distance_sigma_m = 0.0712F;
   marker.keypoints = {{{20.0F, 30.0F}}, {{25.25F, 22.0F}}};
   Detection pipe;
   pipe.detector = "truth";
@@ -46,13 +48,14 @@ TEST(DetectionCsv, OneRowPerDetectionWithPointsCompactly) {
   crack.polyline = {{{1, 2}}, {{3, 4}}, {{5, 6}}};
   std::string out;
   DetectionCsv::append_rows(out, "front", frame(), {marker, pipe, crack});
-  EXPECT_EQ(out,
-            "1765527300000001,1234567890,front,42,markers,marker_red_T,0.8765,10.0,20.1,30.5,"
-            "40.0,17,3,0.000,20.0:30.0 25.2:22.0,,\n"
-            "1765527300000001,1234567890,front,42,truth,pipe,1.0000,0.0,0.0,0.0,0.0,0,0,4.500,,,"
-            "-5.0:1.0 700.0:300.0\n"
-            "1765527300000001,1234567890,front,42,cracks,crack,1.0000,0.0,0.0,0.0,0.0,0,0,0.000,,"
-            "1.0:2.0 3.0:4.0 5.0:6.0,\n");
+  EXPECT_EQ(
+      out,
+      "1765527300000001,1234567890,front,42,markers,marker_red_T,0.8765,10.0,20.1,30.5,"
+      "40.0,17,3,2.345,0.071,20.0:30.0 25.2:22.0,,\n"
+      "1765527300000001,1234567890,front,42,truth,pipe,1.0000,0.0,0.0,0.0,0.0,0,0,4.500,0.000,,,"
+      "-5.0:1.0 700.0:300.0\n"
+      "1765527300000001,1234567890,front,42,cracks,crack,1.0000,0.0,0.0,0.0,0.0,0,0,0.000,0.000,,"
+      "1.0:2.0 3.0:4.0 5.0:6.0,\n");
 }
 
 TEST(DetectionCsv, AnEmptyFrameWritesNothing) {

@@ -24,3 +24,11 @@ TEST(I420Painter, DrawsTheClassColourOnTheBoxEdgeOnly) {
   EXPECT_LT(v.u[50 * v.stride_u + 75], 100);  // green: low U and V
   EXPECT_LT(v.v[50 * v.stride_v + 75], 100);
 }
+
+TEST(I420Painter, TheLabelSaysTheDistanceWhenItIsKnown) {
+  Detection d;
+  d.cls = "marker_red_T";
+  EXPECT_EQ(I420Painter::label(d), "marker_red_T");
+  d.distance_m = 2.44F;
+  EXPECT_EQ(I420Painter::label(d), "marker_red_T 2.4 m");
+}

@@ -111,6 +111,22 @@ TEST(Scene, DefaultSceneIsValidAndNamesEveryClass) {
   EXPECT_GE(jellyfish, 1);
 }
 
+TEST(Scene, KnownSizesAreTheMarkersPlatesAndLeaveOutClassesOfMixedSizes) {
+  Scene s = Scene::default_scene();
+  const auto sizes = s.known_sizes();
+  EXPECT_EQ(sizes.at("marker_red_T"), 0.5);  // the T's plate
+  EXPECT_EQ(sizes.at("marker_blue_square"), 0.3);
+  EXPECT_EQ(sizes.at("marker_yellow_circle"), 0.3);
+  EXPECT_EQ(sizes.count("bottle"), 0U);
+  EXPECT_EQ(sizes.count("jellyfish"), 0U);
+  EXPECT_EQ(s.classes().count("jellyfish"), 1U);
+  Marker bigger = std::get<Marker>(s.objects[1]);
+  bigger.id = 99;
+  bigger.size_m = 0.6;
+  s.objects.emplace_back(bigger);
+  EXPECT_EQ(s.known_sizes().count(bigger.cls), 0U);
+}
+
 TEST(Scene, RejectsDuplicateIdsLongNamesAndFloatingJellyfish) {
   Scene s = Scene::default_scene();
   std::get<Marker>(s.objects[1]).id = std::get<Marker>(s.objects[0]).id;
