@@ -78,11 +78,12 @@ async function rangedMarkers(client, from, frames) {
   while (seen < frames) {
     const m = await client.next((x) => x.type === 'detections' && x.camera === 'front', 10000, { fromIndex: at });
     at = client.messages.indexOf(m) + 1;
-    seen++;
-    // The telemetry after the frame (10 Hz) brackets its capture time.
+    // The telemetry after the frame (10 Hz) brackets its capture time; a frame captured before
+    // the first telemetry this client got is not used.
     await client.next((x) => x.type === 'telemetry' && x.t_mono_ns > m.t_mono_ns, 5000, { fromIndex: at });
     const pose = poseAt(client.messages, m.t_mono_ns);
-    assert.ok(pose, `telemetry around frame ${m.seq}`);
+    if (!pose) continue;
+    seen++;
     for (const o of m.objects) {
       if (!(o.cls in kMarkers)) continue;
       const truth = trueRange(pose, o.cls);

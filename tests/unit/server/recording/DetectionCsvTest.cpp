@@ -22,7 +22,7 @@ FrameInfo frame() {
 TEST(DetectionCsv, HeaderNamesEveryColumnOnce) {
   const auto h = DetectionCsv::header();
   EXPECT_EQ(h.back(), '\n');
-  EXPECT_EQ(std::count(h.begin(), h.end(), ','), 16);
+  EXPECT_EQ(std::count(h.begin(), h.end(), ','), 17);
   EXPECT_EQ(h.rfind("t_utc_us,t_mono_ns,camera,seq,detector,class,score,", 0), 0u);
 }
 

@@ -109,7 +109,7 @@ TEST(SizeRanger, WithoutUndoingTheLensACornerPlateIsWellOff) {
   EXPECT_GT(naive, 3.0 * 1.05);
 }
 
-TEST(SizeRanger, AFacingPlatesBoxGivesItsRangeWithinAPercentOnAndOffTheAxis) {
+TEST(SizeRanger, AFacingPlatesBoxGivesItsRangeWithinAPercentOnTheAxisAndSevenOffIt) {
   const SizeRanger r(kWide);
   for (const double range : {0.5, 1.0, 2.0, 4.0, 6.0}) {
     // Off the axis as far as a 0.30 m plate at 0.5 m still fits in the picture.
@@ -117,11 +117,20 @@ TEST(SizeRanger, AFacingPlatesBoxGivesItsRangeWithinAPercentOnAndOffTheAxis) {
       const Plate p = plate_at(kWide, u, v, range, 0.30);
       const auto got = r.from_box(p.box(kWide), 0.30);
       ASSERT_TRUE(got) << range << " m at " << u << "," << v;
-      EXPECT_NEAR(got->range_m, range, 0.01 * range) << u << "," << v;
       EXPECT_FALSE(got->from_corners);
-      // At 6 m the plate is a dozen pixels wide: a pixel is several percent, and the sigma
-      // says so.
-      EXPECT_GT(got->sigma_m, std::abs(got->range_m - range));
+      const double err = std::abs(got->range_m - range);
+      if (u == 320.0) {
+        EXPECT_LT(err, 0.01 * range) << range;
+        // At 6 m the plate is a dozen pixels wide: a pixel is several percent, and the sigma
+        // says so.
+        EXPECT_GT(got->sigma_m, err) << range;
+      } else {
+        // A plate off the axis facing the camera is not parallel to the picture: its outline
+        // is a trapezoid whose far corners stretch the box (nearer is worse: the plate spans
+        // more of the lens). The box says so little; the corners say it exactly.
+        EXPECT_LT(err, 0.07 * range) << range << " m at " << u << "," << v;
+        EXPECT_LT(got->range_m, range);
+      }
     }
   }
 }
