@@ -14,7 +14,7 @@ import path from 'node:path';
 import {
   Client, rest, runToExit, schemaValidators, startServer, waitFor,
 } from './lib/scorpiond.mjs';
-import { flyToThePlate } from './lib/fly-to-plate.mjs';
+import { flyToPlate } from './lib/plate.mjs';
 
 let srv;
 let seabed = 5;
@@ -139,7 +139,7 @@ test('from 1.5 m off the T after a pilot flew there', async () => {
   const client = new Client(srv.url, schemaValidators());
   await client.open();
   assert.equal((await client.hello('pilot', 'distance-pilot')).role, 'pilot');
-  const push = await flyToThePlate(client);
+  const push = await flyToPlate(client);
   const rows = await rangedMarkers(client, client.mark(), 15);
   push.stop();
   const near = checkTruthRanges(rows.filter((r) => r.cls === 'marker_red_T'), 'near the T');
