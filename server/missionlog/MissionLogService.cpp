@@ -53,7 +53,6 @@ MissionLogService::MissionLogService(net::io_context& ioc, VehicleGateway& gatew
       end_after_ns_(static_cast<std::int64_t>(cfg.mission_log_end_after_disarm_s * 1e9)),
       rotate_bytes_(static_cast<std::uint64_t>(cfg.mission_log_rotate_mb * 1024 * 1024)),
       timer_(ioc) {
-  telemetry_.header = "";  // set per dive: it names the vehicle's thrusters
   events_.header = EventCsv::header();
 }
 
